@@ -54,6 +54,29 @@ static int oscillator_rhs(double t, const double *x, double *dx, void *u) {
   return 0;
 }
 
+/* Taylor coefficients (ode.h, shm_system.taylor) of the test systems, from
+ * x' = f(x) order by order: for a linear f, c[k+1] = f(c[k]) / (k + 1). */
+static int decay_taylor(double t, const double *x, size_t order, double *c, void *u) {
+  (void)t;
+  (void)u;
+  c[0] = x[0];
+  for (size_t k = 0; k < order; k++)
+    c[k + 1] = -LAMBDA * c[k] / (double)(k + 1);
+  return 0;
+}
+
+static int oscillator_taylor(double t, const double *x, size_t order, double *c, void *u) {
+  const double w = u ? *(const double *)u : OMEGA;
+  (void)t;
+  c[0] = x[0];
+  c[1] = x[1];
+  for (size_t k = 0; k < order; k++) {
+    c[2 * k + 2] = w * c[2 * k + 1] / (double)(k + 1);
+    c[2 * k + 3] = -w * c[2 * k] / (double)(k + 1);
+  }
+  return 0;
+}
+
 static shm_ode *make(const shm_ode_method *m, const shm_system *sys, double rtol) {
   shm_ode_options opt;
   shm_ode_options_default(&opt);
@@ -67,8 +90,8 @@ static void test_closed_forms(const shm_ode_method *m) {
   const double rtols[] = {1e-6, 1e-8, 1e-10}, times[] = {0.5, 1.0, 2.7, 6.3};
   for (size_t r = 0; r < 3; r++) {
     const double rtol = rtols[r];
-    shm_system dec = {1, decay_rhs, NULL, 0, NULL, NULL, NULL};
-    shm_system osc = {2, oscillator_rhs, NULL, 0, NULL, NULL, NULL};
+    shm_system dec = {1, decay_rhs, NULL, 0, NULL, NULL, NULL, decay_taylor};
+    shm_system osc = {2, oscillator_rhs, NULL, 0, NULL, NULL, NULL, oscillator_taylor};
     shm_ode *a = make(m, &dec, rtol), *b = make(m, &osc, rtol);
     const double xa0 = 1.3, xb0[2] = {0.0, 2.385};
     double x[2];
@@ -98,7 +121,7 @@ static void test_closed_forms(const shm_ode_method *m) {
 /* Output between steps: 2001 samples on [0, 10] from dense output, far
  * more samples than steps, each matching the closed form. */
 static void test_dense_output(const shm_ode_method *m) {
-  shm_system osc = {2, oscillator_rhs, NULL, 0, NULL, NULL, NULL};
+  shm_system osc = {2, oscillator_rhs, NULL, 0, NULL, NULL, NULL, oscillator_taylor};
   const double rtol = 1e-10, x0[2] = {0.0, 1.0};
   shm_ode *o = make(m, &osc, rtol);
   double x[2], worst = 0;
@@ -121,10 +144,11 @@ static void test_dense_output(const shm_ode_method *m) {
  * the worst dense-output error over 7 points inside each step as
  * h^dense_order (that of the interpolant's local error, or the global one
  * if smaller). N = n0, 2 n0, ... (levels of them, at most 4, all above
- * round-off). */
-static void test_order(const char *name, int n0, int levels, double order, double dense_order) {
+ * round-off). series_order: the taylor method's order (others ignore it). */
+static void test_order(const char *name, int series_order, int n0, int levels, double order,
+                       double dense_order) {
   const shm_ode_method *m = shm_ode_method_find(name);
-  shm_system osc = {2, oscillator_rhs, NULL, 0, NULL, NULL, NULL};
+  shm_system osc = {2, oscillator_rhs, NULL, 0, NULL, NULL, NULL, oscillator_taylor};
   const double T = 2.0, x0[2] = {0.0, 1.0};
   double err[4], derr[4];
   mname = name;
@@ -134,6 +158,7 @@ static void test_order(const char *name, int n0, int levels, double order, doubl
     shm_ode_options_default(&opt);
     opt.rtol = opt.atol = 1e3;
     opt.h_init = opt.h_max = T / n;
+    opt.order = series_order;
     shm_ode *o = shm_ode_create(m, &osc, &opt);
     double x[2];
     derr[k] = 0;
@@ -176,6 +201,19 @@ static int kink_rhs(double t, const double *x, double *dx, void *u) {
   return 0;
 }
 
+/* The law at x continued: x + s below the surface, x e^s or x + 2.385 s above. */
+static int kink_taylor(double t, const double *x, size_t order, double *c, void *u) {
+  const kink_ctx *kc = u;
+  (void)t;
+  c[0] = x[0];
+  for (size_t k = 0; k < order; k++)
+    c[k + 1] = x[0] >= 1.0 && !kc->jump ? c[k] / (double)(k + 1)
+               : k > 0                  ? 0.0
+               : x[0] < 1.0             ? 1.0
+                                        : 2.385;
+  return 0;
+}
+
 static void kink_g(double t, const double *x, double *g, void *u) {
   (void)t;
   (void)u;
@@ -193,7 +231,7 @@ static int kink_on_switch(double t, double *x, size_t which, void *u) {
 
 static void test_switch(const shm_ode_method *m, int jump) {
   kink_ctx c = {jump, 0, 0, 0};
-  shm_system sys = {1, kink_rhs, NULL, 1, kink_g, kink_on_switch, &c};
+  shm_system sys = {1, kink_rhs, NULL, 1, kink_g, kink_on_switch, &c, kink_taylor};
   const double rtol = 1e-9, x0 = 0.3, ts = 0.7;
   shm_ode *o = make(m, &sys, rtol);
   double x;
@@ -229,7 +267,7 @@ static void osc_events(double t, const double *x, double *g, void *u) {
 
 static void test_events(const shm_ode_method *m) {
   double w = 1.0;
-  shm_system osc = {2, oscillator_rhs, NULL, 0, NULL, NULL, &w};
+  shm_system osc = {2, oscillator_rhs, NULL, 0, NULL, NULL, &w, oscillator_taylor};
   const double x0[2] = {0.0, 1.0};
   const int dir[2] = {0, +1};
   /* expected: pi (falling), 3pi/2 (cos rising), 2pi (rising), 3pi (falling) */
@@ -339,6 +377,11 @@ static int probe_jac(double t, const double *x, double *J, void *u) {
   return s->inner.jacobian(t, x, J, s->inner.user);
 }
 
+static int probe_taylor(double t, const double *x, size_t order, double *c, void *u) {
+  sw_probe *s = u;
+  return s->inner.taylor(t, x, order, c, s->inner.user);
+}
+
 static void probe_g(double t, const double *x, double *g, void *u) {
   sw_probe *s = u;
   s->inner.switching(t, x, g, s->inner.user);
@@ -364,6 +407,7 @@ static void test_somieski_switches(const shm_ode_method *m) {
   sys.jacobian = probe_jac;
   sys.switching = probe_g;
   sys.on_switch = probe_switch;
+  sys.taylor = probe_taylor;
   sys.user = &probe;
   shm_ode *o = make(m, &sys, 1e-8);
   shm_ode_init(o, 0.0, x, 4.0);
@@ -416,6 +460,20 @@ static int nan_rhs(double t, const double *x, double *dx, void *u) {
   return 0;
 }
 
+/* The series of x' = -x (or NaN after t = 0.5, like nan_rhs). */
+static int nan_taylor(double t, const double *x, size_t order, double *c, void *u) {
+  (void)u;
+  c[0] = x[0];
+  for (size_t k = 0; k < order; k++)
+    c[k + 1] = t > 0.5 ? NAN : -c[k] / (double)(k + 1);
+  return 0;
+}
+
+static int fatal_taylor(double t, const double *x, size_t order, double *c, void *u) {
+  decay_taylor(t, x, order, c, u);
+  return t > 0.5 ? -1 : 0;
+}
+
 static int fatal_rhs(double t, const double *x, double *dx, void *u) {
   (void)u;
   dx[0] = -x[0];
@@ -430,10 +488,22 @@ static int flaky_rhs(double t, const double *x, double *dx, void *u) {
   return ++*calls > 10 && *calls % 50 == 0 ? 1 : 0;
 }
 
+/* Every 5th series (after the first two) fails recoverably. */
+static int flaky_taylor(double t, const double *x, size_t order, double *c, void *u) {
+  long *calls = u;
+  decay_taylor(t, x, order, c, NULL);
+  return ++*calls > 2 && *calls % 5 == 0 ? 1 : 0;
+}
+
 /* Defined only up to t = 1: the integrator must not step past t_stop. */
 static int bounded_rhs(double t, const double *x, double *dx, void *u) {
   (void)u;
   dx[0] = -LAMBDA * x[0];
+  return t > 1.0 ? -7 : 0;
+}
+
+static int bounded_taylor(double t, const double *x, size_t order, double *c, void *u) {
+  decay_taylor(t, x, order, c, u);
   return t > 1.0 ? -7 : 0;
 }
 
@@ -443,7 +513,7 @@ static void test_errors(const shm_ode_method *m) {
   shm_ode_options opt;
   shm_ode_options_default(&opt);
   opt.max_steps = 5;
-  shm_system dec = {1, decay_rhs, NULL, 0, NULL, NULL, NULL};
+  shm_system dec = {1, decay_rhs, NULL, 0, NULL, NULL, NULL, decay_taylor};
   shm_ode *o = shm_ode_create(m, &dec, &opt);
   shm_ode_init(o, 0.0, &x0, HUGE_VAL);
   shm_status st = shm_ode_advance(o, 100.0, &x, NULL);
@@ -451,7 +521,7 @@ static void test_errors(const shm_ode_method *m) {
         "[%s] max_steps: status %d, message '%s'", mname, st, shm_ode_last_error(o));
   shm_ode_destroy(o);
 
-  shm_system nan_sys = {1, nan_rhs, NULL, 0, NULL, NULL, NULL};
+  shm_system nan_sys = {1, nan_rhs, NULL, 0, NULL, NULL, NULL, nan_taylor};
   o = make(m, &nan_sys, 1e-8);
   shm_ode_init(o, 0.0, &x0, HUGE_VAL);
   st = shm_ode_advance(o, 2.0, &x, NULL);
@@ -460,7 +530,7 @@ static void test_errors(const shm_ode_method *m) {
         shm_ode_last_error(o));
   shm_ode_destroy(o);
 
-  shm_system fatal = {1, fatal_rhs, NULL, 0, NULL, NULL, NULL};
+  shm_system fatal = {1, fatal_rhs, NULL, 0, NULL, NULL, NULL, fatal_taylor};
   o = make(m, &fatal, 1e-8);
   shm_ode_init(o, 0.0, &x0, HUGE_VAL);
   st = shm_ode_advance(o, 2.0, &x, NULL);
@@ -470,7 +540,7 @@ static void test_errors(const shm_ode_method *m) {
   shm_ode_destroy(o);
 
   long calls = 0;
-  shm_system flaky = {1, flaky_rhs, NULL, 0, NULL, NULL, &calls};
+  shm_system flaky = {1, flaky_rhs, NULL, 0, NULL, NULL, &calls, flaky_taylor};
   o = make(m, &flaky, 1e-8);
   shm_ode_init(o, 0.0, &x0, HUGE_VAL);
   st = shm_ode_advance(o, 2.0, &x, NULL);
@@ -478,7 +548,7 @@ static void test_errors(const shm_ode_method *m) {
   CHECK_NEAR(x, exp(-2 * LAMBDA), 300 * 1e-8, "after recoverable failures");
   shm_ode_destroy(o);
 
-  shm_system bounded = {1, bounded_rhs, NULL, 0, NULL, NULL, NULL};
+  shm_system bounded = {1, bounded_rhs, NULL, 0, NULL, NULL, NULL, bounded_taylor};
   o = make(m, &bounded, 1e-8);
   shm_ode_init(o, 0.0, &x0, 1.0);
   st = shm_ode_advance(o, 0.37, &x, NULL);
@@ -488,6 +558,16 @@ static void test_errors(const shm_ode_method *m) {
   CHECK_NEAR(x, exp(-LAMBDA), 300 * 1e-8, "at t_stop");
   CHECK(shm_ode_advance(o, 1.5, &x, NULL) == SHM_EINVAL, "[%s] t_out past t_stop accepted",
         mname);
+  shm_ode_destroy(o);
+}
+
+/* The taylor method on a system without Taylor coefficients: refused at
+ * create, not at the first step. */
+static void test_taylor_needs_series(void) {
+  shm_system dec = {1, decay_rhs, NULL, 0, NULL, NULL, NULL, NULL};
+  mname = "taylor";
+  shm_ode *o = shm_ode_create(shm_ode_method_find("taylor"), &dec, NULL);
+  CHECK(o == NULL, "taylor created for a system without Taylor coefficients");
   shm_ode_destroy(o);
 }
 
@@ -508,8 +588,11 @@ int main(void) {
     test_somieski_switches(m);
     test_errors(m);
   }
-  test_order("dopri5", 10, 4, 5.0, 5.0);
-  test_order("dop853", 5, 3, 8.0, 8.0); /* 20 steps: 4e-13, near round-off */
+  test_order("dopri5", 0, 10, 4, 5.0, 5.0);
+  test_order("dop853", 0, 5, 3, 8.0, 8.0); /* 20 steps: 4e-13, near round-off */
+  test_order("taylor", 4, 10, 4, 4.0, 4.0); /* series of order 4: local error h^5 */
+  test_order("taylor", 7, 5, 3, 7.0, 7.0);
+  test_taylor_needs_series();
   test_somieski_agreement();
   test_threads();
   printf("%d checks, %d failures\n", checks, failures);

@@ -65,6 +65,8 @@ typedef int (*shm_rhs_fn)(double t, const double *x, double *dx, const double *p
                           unsigned mode);
 typedef int (*shm_jac_fn)(double t, const double *x, double *jac, const double *p,
                           unsigned mode);
+typedef int (*shm_taylor_fn)(double t, const double *x, const double *p, unsigned mode,
+                             size_t order, double *c);
 
 /* The most kinks a static law may list (shm_nonlinearity.kinks). */
 #define SHM_NL_MAX_KINKS 8
@@ -167,6 +169,15 @@ typedef struct shm_model {
   size_t n_nonlin;
   const shm_nonlinearity *nonlin;
   shm_quasi_rhs_fn rhs_quasi;
+
+  /* Optional: the Taylor coefficients of the solution through (t, x) in
+   * `mode`, to `order` (<= SHM_TAYLOR_MAX_ORDER of taylor.h):
+   * c[k n_states + i] = x_i^(k)(t) / k!, c[0..n_states-1] = x. The law of
+   * each non-smooth term is the one on the side of its switching surface
+   * where x is (on a surface: the side it is moving to), continued
+   * analytically past the surface. Enables the "taylor" integrator. NULL:
+   * the model does not give them. */
+  shm_taylor_fn taylor;
 } shm_model;
 
 /* The registry. */

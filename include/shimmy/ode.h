@@ -21,6 +21,12 @@
  *                 made lazily on the first interpolation in a step (Hairer,
  *                 Norsett & Wanner, II.5 and their code DOP853): tight
  *                 tolerances.
+ *   "taylor"      Taylor series of high order from the system's taylor
+ *                 callback (automatic differentiation, taylor.h), step from
+ *                 the last two coefficients (Jorba & Zou 2005), the series
+ *                 itself as dense output; a step that crosses a switching
+ *                 surface ends on it without a retake. Smooth or kinked
+ *                 systems of a few states at tight tolerances.
  *   "cvode"       SUNDIALS CVODE, BDF with Newton and a dense direct solver
  *                 (stiff problems); "cvode-adams": Adams-Moulton, fixed point.
  */
@@ -50,6 +56,11 @@ typedef struct {
    * nothing to do but restart. */
   int (*on_switch)(double t, double *x, size_t which, void *user);
   void *user;
+  /* Optional: the Taylor coefficients of the solution through (t, x) to
+   * `order`, c[k n + i] = x_i^(k)(t) / k! (c[0..n-1] = x), with each side of
+   * a switching surface continued analytically past it (taylor.h). Return
+   * as rhs. Required by the "taylor" method, unused by the others. */
+  int (*taylor)(double t, const double *x, size_t order, double *c, void *user);
 } shm_system;
 
 /* User events: n functions g[n] at (t, x); direction[i] = +1 rising only,
@@ -71,6 +82,8 @@ typedef struct {
   long max_steps;    /* accepted steps per call of shm_ode_advance; default 1000000 */
   double event_tol;  /* time tolerance of event location [s], default 1e-12
                         (relative to max(1, |t|)) */
+  int order;         /* taylor: order of the series, 0 (default): from the
+                        tolerances (src/ode/taylor.c) */
 } shm_ode_options;
 
 void shm_ode_options_default(shm_ode_options *opt);
@@ -96,6 +109,9 @@ const shm_ode_method *shm_ode_method_find(const char *name); /* NULL if unknown 
 const shm_ode_method *shm_ode_method_default(void);
 const char *shm_ode_method_name(const shm_ode_method *m);
 const char *shm_ode_method_description(const shm_ode_method *m);
+/* 1 if the method needs the system's Taylor coefficients (shm_system.taylor):
+ * "taylor". */
+int shm_ode_method_needs_series(const shm_ode_method *m);
 
 typedef struct shm_ode shm_ode;
 

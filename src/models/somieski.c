@@ -18,6 +18,7 @@
 #include <math.h>
 
 #include "shimmy/df.h"
+#include "shimmy/taylor.h"
 
 #define DEG (M_PI / 180.0)
 
@@ -134,6 +135,88 @@ static int somieski_rhs(double t, const double *x, double *dx, const double *p, 
   dx[SHM_SOM_PSI_DOT] = M / p[SHM_SOM_IZ];
   dx[SHM_SOM_Y1] = V * x[SHM_SOM_PSI] + (p[SHM_SOM_E] - p[SHM_SOM_A]) * x[SHM_SOM_PSI_DOT] -
                    (V / sigma) * x[SHM_SOM_Y1];
+  return 0;
+}
+
+/* Inside a law's limit (the inner, linear or sine branch)? On the limit
+ * itself, the side alpha is moving to (alpha1 = d alpha/dt): the series
+ * must continue the law the solution follows next. */
+static int inside(double alpha, double alpha1, double limit) {
+  const double a = fabs(alpha);
+  return a < limit || (a == limit && alpha * alpha1 <= 0.0);
+}
+
+/* Taylor coefficients (taylor.h) of the solution through x, P, W, Y the
+ * series of psi, psi_dot and y1 (c[3k + i]): with r = y1/sigma,
+ * u = 1 + r^2, alpha = atan r (alpha' = r'/u), th = pi alpha/alpha_g,
+ * Fy/Fz = cFa alpha or +-cFa delta, Mz/Fz = cMa (alpha_g/pi) sin th or 0
+ * (the branch at x, continued), M = c P + (k + kappa/V) W + Fz (Mz - e Fy)
+ * + M5 (constant in a slip mode), P[k+1] = W[k]/(k+1),
+ * W[k+1] = M[k]/(Iz (k+1)), Y[k+1] = (V P[k] + (e - a) W[k] - (V/sigma) Y[k])/(k+1).
+ * In STICK psi and psi_dot are constant. Cost: 4 products of series per
+ * order inside both limits, none outside both (the laws are then linear). */
+static int somieski_taylor(double t, const double *x, const double *p, unsigned mode,
+                           size_t order, double *c) {
+  (void)t;
+  enum { P = SHM_SOM_PSI, W = SHM_SOM_PSI_DOT, Y = SHM_SOM_Y1, N = SHM_SOM_NSTATES };
+  const double V = p[SHM_SOM_V], sigma = p[SHM_SOM_SIGMA], Fz = p[SHM_SOM_FZ];
+  const double Iz = p[SHM_SOM_IZ], e = p[SHM_SOM_E], ag = p[SHM_SOM_ALPHA_G];
+  const double cpsi = p[SHM_SOM_C], cw = p[SHM_SOM_K] + p[SHM_SOM_KAPPA] / V;
+  const double ea = e - p[SHM_SOM_A], Vs = V / sigma;
+  if (order > SHM_TAYLOR_MAX_ORDER)
+    return -1;
+  for (size_t i = 0; i < N; i++)
+    c[i] = x[i];
+  if (mode == SHM_SOM_STICK) {
+    for (size_t k = 0; k < order; k++) {
+      const double *ck = c + N * k;
+      double *cn = c + N * (k + 1);
+      cn[P] = cn[W] = 0.0;
+      cn[Y] = (V * ck[P] - Vs * ck[Y]) / (double)(k + 1);
+    }
+    return 0;
+  }
+  double r[SHM_TAYLOR_MAX_ORDER + 1], u[SHM_TAYLOR_MAX_ORDER + 1];
+  double al[SHM_TAYLOR_MAX_ORDER + 1], th[SHM_TAYLOR_MAX_ORDER + 1];
+  double sn[SHM_TAYLOR_MAX_ORDER + 1], cs[SHM_TAYLOR_MAX_ORDER + 1];
+  r[0] = x[Y] / sigma;
+  u[0] = 1.0 + r[0] * r[0];
+  al[0] = atan(r[0]);
+  const double alpha1 = (V * x[P] + ea * x[W] - Vs * x[Y]) / (sigma * u[0]);
+  const int lin_fy = inside(al[0], alpha1, p[SHM_SOM_DELTA]);
+  const int sin_mz = inside(al[0], alpha1, ag);
+  const int need_alpha = lin_fy || sin_mz;
+  const double kfy = Fz * e * p[SHM_SOM_CFA], kmz = Fz * p[SHM_SOM_CMA] * ag / M_PI;
+  const double fy0 = lin_fy ? al[0] : copysign(p[SHM_SOM_DELTA], al[0]);
+  th[0] = M_PI * al[0] / ag;
+  sn[0] = sin_mz ? sin(th[0]) : 0.0;
+  cs[0] = sin_mz ? cos(th[0]) : 0.0;
+  double M5 = 0.0;
+  if (p[SHM_SOM_MD] != 0.0)
+    M5 = friction_moment(p, x, mode);
+  for (size_t k = 0; k < order; k++) {
+    const double *ck = c + N * k;
+    double *cn = c + N * (k + 1);
+    double M = cpsi * ck[P] + cw * ck[W];
+    if (k == 0) {
+      M += kmz * sn[0] - kfy * fy0 + M5;
+    } else if (need_alpha) {
+      r[k] = ck[Y] / sigma;
+      al[k] = shm_tay_atan(r, u, al, k);
+      u[k] = shm_tay_sqr(r, k);
+      if (lin_fy)
+        M -= kfy * al[k];
+      if (sin_mz) {
+        th[k] = (M_PI / ag) * al[k];
+        shm_tay_sincos(th, sn, cs, k);
+        M += kmz * sn[k];
+      }
+    }
+    const double inv = 1.0 / (double)(k + 1);
+    cn[P] = ck[W] * inv;
+    cn[W] = M / Iz * inv;
+    cn[Y] = (V * ck[P] + ea * ck[W] - Vs * ck[Y]) * inv;
+  }
   return 0;
 }
 
@@ -340,4 +423,5 @@ const shm_model shm_model_somieski = {
     .n_nonlin = 3,
     .nonlin = somieski_nonlin,
     .rhs_quasi = somieski_rhs_quasi,
+    .taylor = somieski_taylor,
 };

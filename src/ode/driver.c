@@ -5,8 +5,9 @@
  * at t0. Output times and user events are taken from the method's dense
  * output; switching surfaces are never stepped across: a step that crosses
  * one is retaken from t0 with its end limited to the located root, until an
- * accepted step ends within event_tol past the surface; then on_switch runs
- * and the method restarts there. Components that are exactly zero at a
+ * accepted step ends within event_tol past the surface (or, for a method that
+ * evaluates nothing past its start, such as a Taylor series, is cut at the
+ * root); then on_switch runs and the method restarts there. Components that are exactly zero at a
  * restart (or at the start) are masked until they leave zero, so one root
  * is not found twice (as CVODE does). No allocation after create and
  * shm_ode_set_events. */
@@ -27,11 +28,17 @@
 
 enum { KIND_SWITCH, KIND_EVENT };
 
+/* States of a component's search for a sign change in a step. */
+enum { BR_OPEN, BR_ZERO, BR_FOUND };
+
 /* Values of one family of functions (switching surfaces or user events). */
 typedef struct {
   size_t n;
   double *g0, *g1, *tmp; /* at the step start, the step end, scratch */
   unsigned char *mask;   /* 1: zero at the start or a restart, ignored for now */
+  /* switching surfaces: each one's first sign change in the step (bracket_changes) */
+  double *br_ta, *br_ga, *br_tb, *br_gb;
+  unsigned char *br_found;
 } fn_set;
 
 struct shm_ode {
@@ -66,6 +73,7 @@ void shm_ode_options_default(shm_ode_options *opt) {
   opt->h_max = 0;
   opt->max_steps = 1000000;
   opt->event_tol = 1e-12;
+  opt->order = 0;
 }
 
 static shm_status fail(shm_ode *o, shm_status st, const char *fmt, ...)
@@ -85,8 +93,8 @@ static shm_status fail(shm_ode *o, shm_status st, const char *fmt, ...) {
 static void fn_set_free(fn_set *s) {
   free(s->g0);
   free(s->mask);
-  s->g0 = s->g1 = s->tmp = NULL;
-  s->mask = NULL;
+  s->g0 = s->g1 = s->tmp = s->br_ta = s->br_ga = s->br_tb = s->br_gb = NULL;
+  s->mask = s->br_found = NULL;
   s->n = 0;
 }
 
@@ -94,14 +102,19 @@ static int fn_set_alloc(fn_set *s, size_t n) {
   fn_set_free(s);
   if (n == 0)
     return 0;
-  s->g0 = calloc(3 * n, sizeof(double));
-  s->mask = calloc(n, 1);
+  s->g0 = calloc(7 * n, sizeof(double));
+  s->mask = calloc(2 * n, 1);
   if (!s->g0 || !s->mask) {
     fn_set_free(s);
     return -1;
   }
   s->g1 = s->g0 + n;
   s->tmp = s->g0 + 2 * n;
+  s->br_ta = s->g0 + 3 * n;
+  s->br_ga = s->g0 + 4 * n;
+  s->br_tb = s->g0 + 5 * n;
+  s->br_gb = s->g0 + 6 * n;
+  s->br_found = s->mask + n;
   s->n = n;
   return 0;
 }
@@ -319,6 +332,54 @@ static void accept(shm_ode *o, double t_end, const double *x_end) {
   scan_events(o, t0);
 }
 
+/* The first sign change of each switching function in the trial step
+ * [t0, te], into the bracket arrays of the family (br_*): the method's
+ * samples_in_step interior points of the interpolant split the step, so
+ * that an excursion across a surface and back within one long step is seen.
+ * A component masked at the start (zero there) counts from the first point
+ * where it is nonzero, so that it may still cross within the step (without
+ * interior points it is ignored for the step). br_found[k]: 1 if there is a
+ * change, in [br_ta[k], br_tb[k]] with the values br_ga[k], br_gb[k]. */
+static void bracket_changes(shm_ode *o, double t0, double te) {
+  fn_set *s = &o->sw;
+  const int m = o->method->samples_in_step;
+  size_t open = 0;
+  for (size_t k = 0; k < s->n; k++) {
+    s->br_ta[k] = t0;
+    s->br_ga[k] = s->g0[k];
+    s->br_found[k] = s->mask[k] ? BR_ZERO : BR_OPEN;
+    open++;
+  }
+  for (int j = 1; j <= m && open > 0; j++) {
+    const double t = t0 + (te - t0) * j / (m + 1);
+    o->method->interpolate(o->ws, t, o->xtmp);
+    eval_fn(o, KIND_SWITCH, t, o->xtmp, s->tmp);
+    for (size_t k = 0; k < s->n; k++) {
+      const double g = s->tmp[k];
+      if (s->br_found[k] == BR_FOUND || (s->br_found[k] == BR_ZERO && g == 0.0))
+        continue;
+      if (s->br_found[k] == BR_OPEN && crossed(s->br_ga[k], g)) {
+        s->br_found[k] = BR_FOUND;
+        s->br_tb[k] = t;
+        s->br_gb[k] = g;
+        open--;
+        continue;
+      }
+      s->br_found[k] = BR_OPEN;
+      s->br_ta[k] = t;
+      s->br_ga[k] = g;
+    }
+  }
+  for (size_t k = 0; k < s->n; k++) {
+    if (s->br_found[k] != BR_OPEN)
+      continue;
+    s->br_tb[k] = te;
+    s->br_gb[k] = s->g1[k];
+    if (crossed(s->br_ga[k], s->br_gb[k]))
+      s->br_found[k] = BR_FOUND;
+  }
+}
+
 /* The earliest switching root in the trial step [t0, te]: the index of its
  * surface and its bracket, or -1 if no surface was crossed. Records every
  * crossed surface (with its root time) in sw_idx / sw_t, sorted by time. */
@@ -326,11 +387,13 @@ static long first_switch(shm_ode *o, double t0, double te, double *tl_min, doubl
   fn_set *s = &o->sw;
   long best = -1;
   o->n_sw = 0;
+  bracket_changes(o, t0, te);
   for (size_t k = 0; k < s->n; k++) {
-    if (s->mask[k] || !crossed(s->g0[k], s->g1[k]))
+    if (s->br_found[k] != BR_FOUND)
       continue;
     double tl, tr;
-    locate_root(o, KIND_SWITCH, k, t0, s->g0[k], te, s->g1[k], &tl, &tr);
+    locate_root(o, KIND_SWITCH, k, s->br_ta[k], s->br_ga[k], s->br_tb[k], s->br_gb[k], &tl,
+                &tr);
     size_t i = o->n_sw++;
     for (; i > 0 && o->sw_t[i - 1] > tr; i--) {
       o->sw_t[i] = o->sw_t[i - 1];
@@ -366,15 +429,18 @@ static shm_status do_restart(shm_ode *o) {
 /* A trial step crossed a switching surface with root bracket [tl, tr]:
  * accept it if it ends within tol past the surface (1), else retake it from
  * its start towards tr (0), or after SHM_ODE_MAX_RETAKES retakes accept the
- * interpolated state at tr (1). */
+ * interpolated state at tr (1). A method whose dense output is as accurate
+ * as its step up to the surface (dense_to_surface) is cut there at once. */
 static int settle_switch(shm_ode *o, double te, const double *xe, double tl, double tr,
                          shm_status *st) {
   *st = SHM_OK;
   if (te - tl <= event_tol(o, te)) {
     accept(o, te, xe);
-  } else if (o->retakes >= SHM_ODE_MAX_RETAKES) {
+  } else if (o->method->dense_to_surface || o->retakes >= SHM_ODE_MAX_RETAKES) {
     o->method->interpolate(o->ws, tr, o->xtmp);
     accept(o, tr, o->xtmp);
+    while (o->n_sw > 0 && o->sw_t[o->n_sw - 1] - tr > event_tol(o, tr))
+      o->n_sw--; /* surfaces further on in the step are not reached */
   } else {
     o->retakes++;
     o->count.retakes++;

@@ -31,10 +31,22 @@ struct shm_ode_method {
   void (*interpolate)(void *ws, double t, double *x);
   /* Counters since create: steps, rejected, rhs_evals (others left 0). */
   void (*stats)(const void *ws, shm_ode_stats *st);
+  /* 1 if the interpolant of a step that crosses a switching surface is as
+   * accurate up to the surface as the step itself (the step uses the
+   * system only at its start: the law on the start's side, continued), so
+   * the driver may end the step at the surface from the interpolant. */
+  int dense_to_surface;
+  /* Interior points of each step (equally spaced) at which the driver also
+   * evaluates the switching functions on the interpolant, for methods whose
+   * steps are long enough to cross a surface and come back within one. */
+  int samples_in_step;
+  /* 1: create needs sys->taylor (the method evaluates nothing else). */
+  int needs_series;
 };
 
 extern const shm_ode_method shm_ode_dopri5;
 extern const shm_ode_method shm_ode_dop853;
+extern const shm_ode_method shm_ode_taylor;
 extern const shm_ode_method shm_ode_cvode_bdf;
 extern const shm_ode_method shm_ode_cvode_adams;
 

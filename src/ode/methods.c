@@ -7,6 +7,7 @@
 static const shm_ode_method *const methods[] = {
     &shm_ode_dopri5, /* first = default */
     &shm_ode_dop853,
+    &shm_ode_taylor,
     &shm_ode_cvode_bdf,
     &shm_ode_cvode_adams,
 };
@@ -31,6 +32,8 @@ const char *shm_ode_method_name(const shm_ode_method *m) { return m ? m->name : 
 const char *shm_ode_method_description(const shm_ode_method *m) {
   return m ? m->description : NULL;
 }
+
+int shm_ode_method_needs_series(const shm_ode_method *m) { return m ? m->needs_series : 0; }
 
 int shm_ode_all_finite(const double *x, size_t n) {
   for (size_t i = 0; i < n; i++)

@@ -18,6 +18,14 @@ static int model_jac(double t, const double *x, double *jac, void *user) {
   return c->model->jacobian(t, x, jac, c->p, c->mode);
 }
 
+static int model_taylor(double t, const double *x, size_t order, double *c, void *user) {
+  shm_model_ctx *c_ = user;
+  const int rc = c_->model->taylor(t, x, c_->p, c_->mode, order, c);
+  if (rc != 0)
+    c_->rhs_status = rc;
+  return rc;
+}
+
 static void model_switching(double t, const double *x, double *g, void *user) {
   shm_model_ctx *c = user;
   c->model->switching(t, x, c->p, c->mode, g);
@@ -43,6 +51,7 @@ void shm_model_system(shm_model_ctx *ctx, shm_system *sys) {
   sys->switching = m->switching ? model_switching : NULL;
   sys->on_switch = model_on_switch;
   sys->user = ctx;
+  sys->taylor = m->taylor ? model_taylor : NULL;
 }
 
 /* Output y at (t, x) into y (if the model has outputs) and hand it out. */

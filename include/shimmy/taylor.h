@@ -1,0 +1,91 @@
+/* taylor.h: Taylor-coefficient recurrences (automatic differentiation of
+ * power series), for models that give the taylor integrator their
+ * solution's Taylor coefficients (model.h: shm_model.taylor).
+ *
+ * A series is an array a[0..] of normalised coefficients,
+ * a(t0 + s) = sum_k a[k] s^k, a[k] = a^(k)(t0) / k!. The solution's
+ * coefficients come one order at a time from x' = f(x): with x[0..k] known,
+ * the k-th coefficient of every intermediate of f follows from its operands'
+ * coefficients 0..k (the functions below), and x[k+1] = f[k] / (k+1).
+ * Products cost k + 1 multiplications at order k, so a series of order N
+ * costs O(N^2) per nonlinear operation.
+ *
+ * Reference: A. Jorba, M. Zou, A software package for the numerical
+ * integration of ODEs by means of high-order Taylor methods, Experimental
+ * Mathematics 14 (2005) 99-117, section 2 (the recurrences); R. E. Moore,
+ * Interval Analysis, Prentice-Hall 1966, ch. 11. */
+#ifndef SHIMMY_TAYLOR_H
+#define SHIMMY_TAYLOR_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The highest series order a model's taylor callback must support. */
+#define SHM_TAYLOR_MAX_ORDER 40
+
+/* (a b)[k] = sum_{j=0..k} a[j] b[k-j]. */
+static inline double shm_tay_mul(const double *a, const double *b, size_t k) {
+  double s = 0.0;
+  for (size_t j = 0; j <= k; j++)
+    s += a[j] * b[k - j];
+  return s;
+}
+
+/* (a a)[k], with the symmetric terms once. */
+static inline double shm_tay_sqr(const double *a, size_t k) {
+  double s = 0.0;
+  for (size_t j = 0; j < (k + 1) / 2; j++)
+    s += a[j] * a[k - j];
+  s *= 2.0;
+  if (k % 2 == 0)
+    s += a[k / 2] * a[k / 2];
+  return s;
+}
+
+/* q = a / b: q[k] = (a[k] - sum_{j=0..k-1} q[j] b[k-j]) / b[0], q[0..k-1]
+ * known, b[0] != 0. */
+static inline double shm_tay_div(const double *a, const double *b, const double *q, size_t k) {
+  double s = a[k];
+  for (size_t j = 0; j < k; j++)
+    s -= q[j] * b[k - j];
+  return s / b[0];
+}
+
+/* f = atan(r), k >= 1, with u = 1 + r^2 known to order k - 1 (f' u = r'):
+ * k f[k] = k r[k] - sum_{j=1..k-1} j f[j] u[k-j], divided by u[0]. */
+static inline double shm_tay_atan(const double *r, const double *u, const double *f, size_t k) {
+  double s = (double)k * r[k];
+  for (size_t j = 1; j < k; j++)
+    s -= (double)j * f[j] * u[k - j];
+  return s / ((double)k * u[0]);
+}
+
+/* sn = sin(th), cs = cos(th), k >= 1, both known to order k - 1 (sn' = cs th',
+ * cs' = -sn th'): k sn[k] = sum_{j=1..k} j th[j] cs[k-j], likewise cs[k]. */
+static inline void shm_tay_sincos(const double *th, double *sn, double *cs, size_t k) {
+  double s = 0.0, c = 0.0;
+  for (size_t j = 1; j <= k; j++) {
+    const double jt = (double)j * th[j];
+    s += jt * cs[k - j];
+    c -= jt * sn[k - j];
+  }
+  sn[k] = s / (double)k;
+  cs[k] = c / (double)k;
+}
+
+/* e = exp(a), k >= 1, e known to order k - 1 (e' = e a'):
+ * k e[k] = sum_{j=1..k} j a[j] e[k-j]. */
+static inline double shm_tay_exp(const double *a, const double *e, size_t k) {
+  double s = 0.0;
+  for (size_t j = 1; j <= k; j++)
+    s += (double)j * a[j] * e[k - j];
+  return s / (double)k;
+}
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,210 @@
+/* taylor.c: the Taylor series method of high order.
+ *
+ * Method: at the start (t, x) of each step the system's taylor callback
+ * gives the solution's Taylor coefficients c_0 = x, ..., c_N (automatic
+ * differentiation, include/shimmy/taylor.h); the step is the series summed
+ * at h (Horner), and the series is also the dense output of the step, of the
+ * same order. Nothing is evaluated past the start, so a step that crosses a
+ * switching surface is exact up to it: the driver cuts it at the surface
+ * (dense_to_surface) instead of retaking it, and the next step expands the
+ * law of the far side.
+ * Step size (Jorba & Zou 2005, s. 3.2): with the weights w_i = atol +
+ * rtol |x_i| and the scaled sizes C_k = max_i |c_k,i| / w_i of the last two
+ * coefficients, h = SAFE min(C_{N-1}^(-1/(N-1)), C_N^(-1/N)): the last terms
+ * of the series are at most the tolerance, and the neglected tail, falling
+ * geometrically at the ratio h / (radius of convergence), below it. Two
+ * terms, because one may vanish (odd or even solutions).
+ * Order: N = ceil(-ln(tol) / 2) + SHM_TAY_ORDER_EXTRA with tol = min(rtol,
+ * 1e-2) (Jorba & Zou's optimum for the cost O(N^2) per step, plus a margin:
+ * steps here end at switching surfaces anyway, so longer ones pay), clamped to
+ * [SHM_TAY_ORDER_MIN, SHM_TAY_MAX_ORDER]; shm_ode_options.order overrides.
+ * Special cases: a step that would end within 1% of t_limit lands on it
+ * exactly; a callback status > 0 is retried up to SHM_TAY_MAX_RETRY times
+ * (the step does not depend on h, so there is nothing to shrink), then fails;
+ * non-finite coefficients fail with SHM_ENONFINITE; if the last two
+ * coefficients vanish (a polynomial solution of lower degree) the step is
+ * the rest of the way to t_limit, at most max(1, |t|).
+ * Reference: A. Jorba, M. Zou, A software package for the numerical
+ * integration of ODEs by means of high-order Taylor methods, Experimental
+ * Mathematics 14 (2005) 99-117; E. Hairer, S. P. Norsett, G. Wanner, Solving
+ * Ordinary Differential Equations I, 2nd ed., Springer 1993, I.8. */
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "ode/method.h"
+#include "shimmy/taylor.h"
+
+#define SHM_TAY_SAFE 0.9        /* safety factor on the step */
+#define SHM_TAY_ORDER_MIN 4     /* lowest order chosen from the tolerances */
+#define SHM_TAY_ORDER_EXTRA 7   /* orders above Jorba & Zou's -ln(tol)/2 + 1 */
+#define SHM_TAY_MAX_RETRY 8     /* retries of a recoverable callback failure */
+#define SHM_TAY_SURFACE_SAMPLES 7 /* interior points checked for a surface (method.h) */
+
+typedef struct {
+  const shm_system *sys;
+  size_t n, order;
+  double rtol, atol, h_init, h_max;
+  double t, t_prev; /* last step [t_prev, t]; t_prev == t: none since reset */
+  double *x;        /* state at t */
+  double *c;        /* the last step's series at t_prev, (order + 1) n */
+  long steps, rejected, nexp;
+} tay_ws;
+
+/* The order for the options (see the header). */
+static size_t tay_order(const shm_ode_options *opt) {
+  if (opt->order > 0)
+    return opt->order < SHM_TAYLOR_MAX_ORDER ? (size_t)opt->order : SHM_TAYLOR_MAX_ORDER;
+  const double tol = fmin(fmax(opt->rtol, 1e-16), 1e-2);
+  const double N = ceil(-0.5 * log(tol)) + SHM_TAY_ORDER_EXTRA;
+  return (size_t)fmin(SHM_TAYLOR_MAX_ORDER, fmax(SHM_TAY_ORDER_MIN, N));
+}
+
+static void *tay_create(const shm_system *sys, const shm_ode_options *opt) {
+  if (!sys->taylor)
+    return NULL;
+  tay_ws *w = calloc(1, sizeof *w);
+  if (!w)
+    return NULL;
+  w->sys = sys;
+  w->n = sys->n;
+  w->order = tay_order(opt);
+  w->rtol = opt->rtol;
+  w->atol = opt->atol;
+  w->h_init = opt->h_init;
+  w->h_max = opt->h_max > 0 ? opt->h_max : HUGE_VAL;
+  w->x = calloc((w->order + 2) * (w->n ? w->n : 1), sizeof(double));
+  if (!w->x) {
+    free(w);
+    return NULL;
+  }
+  w->c = w->x + w->n;
+  return w;
+}
+
+static void tay_destroy(void *ws) {
+  tay_ws *w = ws;
+  if (!w)
+    return;
+  free(w->x);
+  free(w);
+}
+
+static shm_status tay_reset(void *ws, double t, const double *x, int keep_h, char *msg,
+                            size_t len) {
+  tay_ws *w = ws;
+  (void)keep_h; /* every step sizes itself from its own series */
+  (void)msg;
+  (void)len;
+  for (size_t i = 0; i < w->n; i++)
+    w->x[i] = x[i];
+  w->t = w->t_prev = t;
+  return SHM_OK;
+}
+
+/* The scaled size C_k of coefficient k (see the header). */
+static double scaled(const tay_ws *w, size_t k) {
+  const double *ck = w->c + k * w->n;
+  double m = 0.0;
+  for (size_t i = 0; i < w->n; i++)
+    m = fmax(m, fabs(ck[i]) / (w->atol + w->rtol * fabs(w->c[i])));
+  return m;
+}
+
+/* The series of the last step at s = t - t_prev, into x. */
+static void sum_series(const tay_ws *w, double s, double *x) {
+  const size_t n = w->n, N = w->order;
+  for (size_t i = 0; i < n; i++) {
+    double acc = w->c[N * n + i];
+    for (size_t k = N; k-- > 0;)
+      acc = acc * s + w->c[k * n + i];
+    x[i] = acc;
+  }
+}
+
+static shm_status tay_step(void *ws, double t_limit, char *msg, size_t len) {
+  tay_ws *w = ws;
+  const size_t n = w->n, N = w->order;
+  if (!(t_limit > w->t)) {
+    snprintf(msg, len, "step limit %.17g is not past t = %.17g", t_limit, w->t);
+    return SHM_EINVAL;
+  }
+  int rc;
+  for (int tries = 0;; tries++) {
+    w->nexp++;
+    rc = w->sys->taylor(w->t, w->x, N, w->c, w->sys->user);
+    if (rc <= 0 || tries == SHM_TAY_MAX_RETRY)
+      break;
+    w->rejected++;
+  }
+  if (rc != 0) {
+    snprintf(msg, len, "Taylor coefficients failed (status %d%s) at t = %.17g", rc,
+             rc > 0 ? ", recoverable, persisting" : "", w->t);
+    return SHM_ERHS;
+  }
+  if (!shm_ode_all_finite(w->c, (N + 1) * n)) {
+    snprintf(msg, len, "non-finite Taylor coefficient at t = %.17g", w->t);
+    return SHM_ENONFINITE;
+  }
+  const double c1 = scaled(w, N - 1), c2 = scaled(w, N);
+  double h = fmin(c1 > 0 ? pow(c1, -1.0 / (double)(N - 1)) : HUGE_VAL,
+                  c2 > 0 ? pow(c2, -1.0 / (double)N) : HUGE_VAL);
+  h = isfinite(h) ? SHM_TAY_SAFE * h : fmin(t_limit - w->t, fmax(1.0, fabs(w->t)));
+  if (w->h_init > 0 && w->t_prev == w->t && w->steps == 0)
+    h = fmin(h, w->h_init);
+  h = fmin(h, w->h_max);
+  const int clipped = w->t + 1.01 * h >= t_limit;
+  if (clipped)
+    h = t_limit - w->t;
+  if (!(h > 16 * DBL_EPSILON * fabs(w->t)) || h < DBL_MIN) {
+    snprintf(msg, len, "step size %.3g underflow at t = %.17g", h, w->t);
+    return SHM_ESTEPSIZE;
+  }
+  sum_series(w, h, w->x);
+  w->t_prev = w->t;
+  w->t = clipped ? t_limit : w->t + h;
+  w->steps++;
+  return SHM_OK;
+}
+
+static const double *tay_state(const void *ws, double *t) {
+  const tay_ws *w = ws;
+  *t = w->t;
+  return w->x;
+}
+
+static void tay_interpolate(void *ws, double t, double *x) {
+  const tay_ws *w = ws;
+  if (w->t_prev == w->t) { /* no step since the reset: the state itself */
+    for (size_t i = 0; i < w->n; i++)
+      x[i] = w->x[i];
+    return;
+  }
+  sum_series(w, t - w->t_prev, x);
+}
+
+static void tay_stats(const void *ws, shm_ode_stats *st) {
+  const tay_ws *w = ws;
+  st->steps = w->steps;
+  st->rejected = w->rejected;
+  st->rhs_evals = w->nexp;
+}
+
+const shm_ode_method shm_ode_taylor = {
+    .name = "taylor",
+    .description = "Taylor series of order ~ -ln(rtol)/2 + 8 from the model's Taylor "
+                   "coefficients (automatic differentiation), the series as dense output, "
+                   "steps cut at switching surfaces without retakes; models that give "
+                   "Taylor coefficients (somieski)",
+    .create = tay_create,
+    .destroy = tay_destroy,
+    .reset = tay_reset,
+    .step = tay_step,
+    .state = tay_state,
+    .interpolate = tay_interpolate,
+    .stats = tay_stats,
+    .dense_to_surface = 1,
+    .samples_in_step = SHM_TAY_SURFACE_SAMPLES,
+    .needs_series = 1,
+};
