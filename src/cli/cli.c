@@ -253,8 +253,9 @@ void cli_apply_threads(const cli_common *common) {
     omp_set_num_threads(common->threads);
 }
 
-int cli_ode_settings(const cli_args *args, const shm_ode_method **method, shm_ode_options *opt,
-                     char *settings, size_t settings_len) {
+int cli_ode_settings(const cli_args *args, const shm_model *model, const char *no_series,
+                     const shm_ode_method **method, shm_ode_options *opt, char *settings,
+                     size_t settings_len) {
   shm_ode_options_default(opt);
   const char *name = cli_get(args, "method");
   *method = shm_ode_method_find(name ? name : "dopri5");
@@ -265,6 +266,12 @@ int cli_ode_settings(const cli_args *args, const shm_ode_method **method, shm_od
     fprintf(stderr, ")\n");
     return CLI_USAGE;
   }
+  if (shm_ode_method_needs_series(*method) && no_series)
+    return cli_error(CLI_USAGE, "--method %s: not for %s (it has no Taylor coefficients); "
+                     "use dopri5 or dop853", name, no_series);
+  if (shm_ode_method_needs_series(*method) && !model->taylor)
+    return cli_error(CLI_USAGE, "--method %s: model '%s' gives no Taylor coefficients "
+                     "(models that do: somieski); use dopri5 or dop853", name, model->name);
   int rc = cli_get_double(args, "rtol", opt->rtol, 1e-15, 1e-1, &opt->rtol);
   if (rc == CLI_OK)
     rc = cli_get_double(args, "atol", opt->atol, 1e-300, 1.0, &opt->atol);

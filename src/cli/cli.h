@@ -91,11 +91,17 @@ void cli_apply_threads(const cli_common *common);
 /* Integrator options shared by commands that simulate: --method, --rtol,
  * --atol. The option entries, and their parsing into method + options. */
 #define CLI_ODE_OPTIONS                                                                   \
-  {"method", 1, "NAME", "integrator: dopri5 (default), cvode (BDF), cvode-adams", 0},      \
+  {"method", 1, "NAME",                                                                   \
+   "integrator: dopri5 (default), dop853, taylor (Taylor series; models with Taylor "     \
+   "coefficients: somieski), cvode (BDF), cvode-adams", 0},                               \
       {"rtol", 1, "TOL", "relative tolerance (default 1e-8)", 0},                          \
       {"atol", 1, "TOL", "absolute tolerance (default 1e-10, state units)", 0}
-int cli_ode_settings(const cli_args *args, const shm_ode_method **method, shm_ode_options *opt,
-                     char *settings, size_t settings_len);
+/* `what` names the integrations for the error when --method taylor cannot
+ * serve them: NULL if it can (the model's own equations), else e.g. "the
+ * variational equations of continuation". */
+int cli_ode_settings(const cli_args *args, const shm_model *model, const char *no_series,
+                     const shm_ode_method **method, shm_ode_options *opt, char *settings,
+                     size_t settings_len);
 
 extern const cli_command cli_cmd_models, cli_cmd_params, cli_cmd_simulate, cli_cmd_eig;
 extern const cli_command cli_cmd_limit_cycle;

@@ -519,8 +519,8 @@ static int run_continue(const cli_common *common, const cli_args *args) {
   if (rc == CLI_OK)
     rc = parse_uz(m, ip, cli_get(args, "uz"), uz, &opt.n_uz);
   if (rc == CLI_OK)
-    rc = cli_ode_settings(args, &opt.orbit.method, &opt.orbit.ode, ode_settings,
-                          sizeof ode_settings);
+    rc = cli_ode_settings(args, m, "the variational equations of cycle continuation",
+                          &opt.orbit.method, &opt.orbit.ode, ode_settings, sizeof ode_settings);
   if (rc != CLI_OK) {
     shm_params_destroy(ps);
     return rc;
@@ -673,7 +673,7 @@ static const cli_option continue_options[] = {
      "start the cycle branches from the describing-function predictions at the current "
      "parameter values (shot, then continued both ways) instead of the Hopf points: cycles "
      "not born at a Hopf point, e.g. dry friction's unstable inner cycle", 0},
-    {"method", 1, "NAME", "integrator for the cycles: dopri5 (default), cvode, cvode-adams", 0},
+    {"method", 1, "NAME", "integrator for the cycles: dopri5 (default), dop853, cvode, cvode-adams", 0},
     {"rtol", 1, "TOL", "relative tolerance of the cycle integration (default 1e-10)", 0},
     {"atol", 1, "TOL", "absolute tolerance of the cycle integration (default 1e-12)", 0},
     {NULL, 0, NULL, NULL, 0}};

@@ -317,7 +317,7 @@ static int parse(const cli_args *args, df_run *r, char *settings, size_t setting
       if (shm_parse_double(a, &r->starts[0]) || shm_parse_double(comma + 1, &r->starts[1]))
         return cli_error(CLI_USAGE, "--sim-starts %s: expected two numbers SMALL,LARGE", st);
     }
-    rc = cli_ode_settings(args, &r->sim_method, &r->sim_ode, ode_settings, sizeof ode_settings);
+    rc = cli_ode_settings(args, r->m, NULL, &r->sim_method, &r->sim_ode, ode_settings, sizeof ode_settings);
     if (rc != CLI_OK)
       return rc;
   } else if (cli_get(args, "sim-time") || cli_get(args, "settle-tol") ||

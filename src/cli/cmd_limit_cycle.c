@@ -343,9 +343,12 @@ static int parse_job(const shm_params *ps, const cli_args *args, lc_job *job, ch
   if (rc == CLI_OK)
     job->so.n_agree = (size_t)n_agree;
   if (rc == CLI_OK)
-    rc = cli_ode_settings(args, &job->method, &job->oo, settings, len);
+    rc = cli_ode_settings(args, m, NULL, &job->method, &job->oo, settings, len);
   shm_orbit_options_default(&job->oo_shoot);
-  job->oo_shoot.method = job->method;
+  /* Shooting integrates the variational equations too, which have no Taylor
+   * series: --method taylor settles the cycles, dop853 polishes them. */
+  job->oo_shoot.method =
+      shm_ode_method_needs_series(job->method) ? shm_ode_method_find("dop853") : job->method;
   job->oo_shoot.ode = job->oo;
   job->oo_shoot.phase = SHM_PHASE_SECTION;
   job->oo_shoot.phase_state = job->so.section_state;
@@ -354,9 +357,9 @@ static int parse_job(const shm_params *ps, const cli_args *args, lc_job *job, ch
   if (rc == CLI_OK)
     snprintf(settings + strlen(settings), len - strlen(settings),
              " small=%s large=%s t_max=%g settle_tol=%g agree=%zu decay_tol=%g warm=%d polish=%d"
-             " shoot_tol=%g",
+             " shoot_tol=%g shoot_method=%s",
              small, large, job->so.t_max, job->so.settle_tol, job->so.n_agree, job->so.decay_tol,
-             job->warm, job->polish, job->oo_shoot.tol);
+             job->warm, job->polish, job->oo_shoot.tol, shm_ode_method_name(job->oo_shoot.method));
   return rc;
 }
 

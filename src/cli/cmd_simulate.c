@@ -154,7 +154,7 @@ static int run_simulate(const cli_common *common, const cli_args *args) {
   if (rc == CLI_OK && t_end / dt > 5e7)
     rc = cli_error(CLI_USAGE, "--t-end %g --dt %g: more than 5e7 output samples", t_end, dt);
   if (rc == CLI_OK)
-    rc = cli_ode_settings(args, &method, &opt, settings, sizeof settings);
+    rc = cli_ode_settings(args, m, NULL, &method, &opt, settings, sizeof settings);
   long max_steps = 0;
   if (rc == CLI_OK)
     rc = cli_get_long(args, "max-steps", opt.max_steps, 1, 1000000000L, &max_steps);
