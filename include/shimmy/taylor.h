@@ -54,34 +54,39 @@ static inline double shm_tay_div(const double *a, const double *b, const double 
   return s / b[0];
 }
 
-/* f = atan(r), k >= 1, with u = 1 + r^2 known to order k - 1 (f' u = r'):
- * k f[k] = k r[k] - sum_{j=1..k-1} j f[j] u[k-j], divided by u[0]. */
-static inline double shm_tay_atan(const double *r, const double *u, const double *f, size_t k) {
+/* The functions below take the derivative's series of their argument in
+ * the form da[j] = j a[j] (the coefficients of s a'(t0 + s)), which the
+ * caller keeps alongside a: it saves a multiplication in every term. */
+
+/* f = atan(r), k >= 1, with u = 1 + r^2 known to order k - 1 and
+ * df[j] = j f[j] for j < k (f' u = r'):
+ * f[k] = (k r[k] - sum_{j=1..k-1} df[j] u[k-j]) / (k u[0]). */
+static inline double shm_tay_atan(const double *r, const double *u, const double *df, size_t k) {
   double s = (double)k * r[k];
   for (size_t j = 1; j < k; j++)
-    s -= (double)j * f[j] * u[k - j];
+    s -= df[j] * u[k - j];
   return s / ((double)k * u[0]);
 }
 
-/* sn = sin(th), cs = cos(th), k >= 1, both known to order k - 1 (sn' = cs th',
- * cs' = -sn th'): k sn[k] = sum_{j=1..k} j th[j] cs[k-j], likewise cs[k]. */
-static inline void shm_tay_sincos(const double *th, double *sn, double *cs, size_t k) {
+/* sn = sin(th), cs = cos(th), k >= 1, both known to order k - 1, with
+ * dth[j] = j th[j] for j <= k (sn' = cs th', cs' = -sn th'):
+ * k sn[k] = sum_{j=1..k} dth[j] cs[k-j], k cs[k] = -sum_{j=1..k} dth[j] sn[k-j]. */
+static inline void shm_tay_sincos(const double *dth, double *sn, double *cs, size_t k) {
   double s = 0.0, c = 0.0;
   for (size_t j = 1; j <= k; j++) {
-    const double jt = (double)j * th[j];
-    s += jt * cs[k - j];
-    c -= jt * sn[k - j];
+    s += dth[j] * cs[k - j];
+    c -= dth[j] * sn[k - j];
   }
   sn[k] = s / (double)k;
   cs[k] = c / (double)k;
 }
 
-/* e = exp(a), k >= 1, e known to order k - 1 (e' = e a'):
- * k e[k] = sum_{j=1..k} j a[j] e[k-j]. */
-static inline double shm_tay_exp(const double *a, const double *e, size_t k) {
+/* e = exp(a), k >= 1, e known to order k - 1, da[j] = j a[j] for j <= k
+ * (e' = e a'): k e[k] = sum_{j=1..k} da[j] e[k-j]. */
+static inline double shm_tay_exp(const double *da, const double *e, size_t k) {
   double s = 0.0;
   for (size_t j = 1; j <= k; j++)
-    s += (double)j * a[j] * e[k - j];
+    s += da[j] * e[k - j];
   return s / (double)k;
 }
 

@@ -176,21 +176,23 @@ static int somieski_taylor(double t, const double *x, const double *p, unsigned 
     }
     return 0;
   }
+  /* r, u and the derivative series (taylor.h) dal[j] = j alpha[j],
+   * dth[j] = j th[j] */
   double r[SHM_TAYLOR_MAX_ORDER + 1], u[SHM_TAYLOR_MAX_ORDER + 1];
-  double al[SHM_TAYLOR_MAX_ORDER + 1], th[SHM_TAYLOR_MAX_ORDER + 1];
+  double dal[SHM_TAYLOR_MAX_ORDER + 1], dth[SHM_TAYLOR_MAX_ORDER + 1];
   double sn[SHM_TAYLOR_MAX_ORDER + 1], cs[SHM_TAYLOR_MAX_ORDER + 1];
   r[0] = x[Y] / sigma;
   u[0] = 1.0 + r[0] * r[0];
-  al[0] = atan(r[0]);
+  const double al0 = atan(r[0]);
   const double alpha1 = (V * x[P] + ea * x[W] - Vs * x[Y]) / (sigma * u[0]);
-  const int lin_fy = inside(al[0], alpha1, p[SHM_SOM_DELTA]);
-  const int sin_mz = inside(al[0], alpha1, ag);
+  const int lin_fy = inside(al0, alpha1, p[SHM_SOM_DELTA]);
+  const int sin_mz = inside(al0, alpha1, ag);
   const int need_alpha = lin_fy || sin_mz;
   const double kfy = Fz * e * p[SHM_SOM_CFA], kmz = Fz * p[SHM_SOM_CMA] * ag / M_PI;
-  const double fy0 = lin_fy ? al[0] : copysign(p[SHM_SOM_DELTA], al[0]);
-  th[0] = M_PI * al[0] / ag;
-  sn[0] = sin_mz ? sin(th[0]) : 0.0;
-  cs[0] = sin_mz ? cos(th[0]) : 0.0;
+  const double fy0 = lin_fy ? al0 : copysign(p[SHM_SOM_DELTA], al0);
+  const double th0 = M_PI * al0 / ag, pi_ag = M_PI / ag;
+  sn[0] = sin_mz ? sin(th0) : 0.0;
+  cs[0] = sin_mz ? cos(th0) : 0.0;
   double M5 = 0.0;
   if (p[SHM_SOM_MD] != 0.0)
     M5 = friction_moment(p, x, mode);
@@ -202,13 +204,14 @@ static int somieski_taylor(double t, const double *x, const double *p, unsigned 
       M += kmz * sn[0] - kfy * fy0 + M5;
     } else if (need_alpha) {
       r[k] = ck[Y] / sigma;
-      al[k] = shm_tay_atan(r, u, al, k);
+      const double alk = shm_tay_atan(r, u, dal, k);
+      dal[k] = (double)k * alk;
       u[k] = shm_tay_sqr(r, k);
       if (lin_fy)
-        M -= kfy * al[k];
+        M -= kfy * alk;
       if (sin_mz) {
-        th[k] = (M_PI / ag) * al[k];
-        shm_tay_sincos(th, sn, cs, k);
+        dth[k] = pi_ag * dal[k];
+        shm_tay_sincos(dth, sn, cs, k);
         M += kmz * sn[k];
       }
     }

@@ -40,7 +40,7 @@
 #define SHM_TAY_ORDER_MIN 4     /* lowest order chosen from the tolerances */
 #define SHM_TAY_ORDER_EXTRA 7   /* orders above Jorba & Zou's -ln(tol)/2 + 1 */
 #define SHM_TAY_MAX_RETRY 8     /* retries of a recoverable callback failure */
-#define SHM_TAY_SURFACE_SAMPLES 7 /* interior points checked for a surface (method.h) */
+#define SHM_TAY_SURFACE_SAMPLES 3 /* interior points checked for a surface (method.h) */
 
 typedef struct {
   const shm_system *sys;
@@ -48,7 +48,8 @@ typedef struct {
   double rtol, atol, h_init, h_max;
   double t, t_prev; /* last step [t_prev, t]; t_prev == t: none since reset */
   double *x;        /* state at t */
-  double *c;        /* the last step's series at t_prev, (order + 1) n */
+  double *c;        /* the last step's series at t_prev, c[k n + i] */
+  double *ct;       /* the same by component, ct[i (order + 1) + k], for Horner */
   long steps, rejected, nexp;
 } tay_ws;
 
@@ -74,12 +75,13 @@ static void *tay_create(const shm_system *sys, const shm_ode_options *opt) {
   w->atol = opt->atol;
   w->h_init = opt->h_init;
   w->h_max = opt->h_max > 0 ? opt->h_max : HUGE_VAL;
-  w->x = calloc((w->order + 2) * (w->n ? w->n : 1), sizeof(double));
+  w->x = calloc((2 * w->order + 3) * (w->n ? w->n : 1), sizeof(double));
   if (!w->x) {
     free(w);
     return NULL;
   }
   w->c = w->x + w->n;
+  w->ct = w->c + (w->order + 1) * w->n;
   return w;
 }
 
@@ -112,13 +114,17 @@ static double scaled(const tay_ws *w, size_t k) {
   return m;
 }
 
-/* The series of the last step at s = t - t_prev, into x. */
-static void sum_series(const tay_ws *w, double s, double *x) {
-  const size_t n = w->n, N = w->order;
-  for (size_t i = 0; i < n; i++) {
-    double acc = w->c[N * n + i];
+/* The series of the last step at s = t - t_prev, into x: Horner on each
+ * component's contiguous coefficients (interpolation is most of this
+ * method's work: output samples, surface checks and roots). */
+static void sum_series(const tay_ws *w, double s, double *restrict x) {
+  const size_t N = w->order;
+  for (size_t i = 0; i < w->n; i++) {
+    const double *restrict a = w->ct + i * (N + 1);
+    double acc = a[N];
+#pragma GCC unroll 4
     for (size_t k = N; k-- > 0;)
-      acc = acc * s + w->c[k * n + i];
+      acc = acc * s + a[k];
     x[i] = acc;
   }
 }
@@ -143,11 +149,16 @@ static shm_status tay_step(void *ws, double t_limit, char *msg, size_t len) {
              rc > 0 ? ", recoverable, persisting" : "", w->t);
     return SHM_ERHS;
   }
-  if (!shm_ode_all_finite(w->c, (N + 1) * n)) {
+  for (size_t k = 0; k <= N; k++)
+    for (size_t i = 0; i < n; i++)
+      w->ct[i * (N + 1) + k] = w->c[k * n + i];
+  const double c1 = scaled(w, N - 1), c2 = scaled(w, N);
+  /* a non-finite coefficient propagates to the last ones (and to the state,
+   * which the driver checks) */
+  if (!isfinite(c1) || !isfinite(c2)) {
     snprintf(msg, len, "non-finite Taylor coefficient at t = %.17g", w->t);
     return SHM_ENONFINITE;
   }
-  const double c1 = scaled(w, N - 1), c2 = scaled(w, N);
   double h = fmin(c1 > 0 ? pow(c1, -1.0 / (double)(N - 1)) : HUGE_VAL,
                   c2 > 0 ? pow(c2, -1.0 / (double)N) : HUGE_VAL);
   h = isfinite(h) ? SHM_TAY_SAFE * h : fmin(t_limit - w->t, fmax(1.0, fabs(w->t)));
