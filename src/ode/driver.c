@@ -388,8 +388,16 @@ static long first_switch(shm_ode *o, double t0, double te, double *tl_min, doubl
   long best = -1;
   o->n_sw = 0;
   bracket_changes(o, t0, te);
-  for (size_t k = 0; k < s->n; k++) {
-    if (s->br_found[k] != BR_FOUND)
+  /* the bracket that ends first holds a root no later than any other's;
+   * roots of brackets starting past the earliest root are not needed */
+  size_t first = s->n;
+  for (size_t k = 0; k < s->n; k++)
+    if (s->br_found[k] == BR_FOUND && (first == s->n || s->br_tb[k] < s->br_tb[first]))
+      first = k;
+  for (size_t kk = 0; first < s->n && kk < s->n; kk++) {
+    const size_t k = kk == 0 ? first : kk == first ? 0 : kk;
+    if (s->br_found[k] != BR_FOUND ||
+        (best >= 0 && s->br_ta[k] > *tr_min + event_tol(o, *tr_min)))
       continue;
     double tl, tr;
     locate_root(o, KIND_SWITCH, k, s->br_ta[k], s->br_ga[k], s->br_tb[k], s->br_gb[k], &tl,
