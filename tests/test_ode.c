@@ -56,7 +56,9 @@ static int oscillator_rhs(double t, const double *x, double *dx, void *u) {
 
 /* Taylor coefficients (ode.h, shm_system.taylor) of the test systems, from
  * x' = f(x) order by order: for a linear f, c[k+1] = f(c[k]) / (k + 1). */
-static int decay_taylor(double t, const double *x, size_t order, double *c, void *u) {
+static int decay_taylor(double t, const double *x, size_t order, double *c, double *gc,
+                        void *u) {
+  (void)gc;
   (void)t;
   (void)u;
   c[0] = x[0];
@@ -65,7 +67,9 @@ static int decay_taylor(double t, const double *x, size_t order, double *c, void
   return 0;
 }
 
-static int oscillator_taylor(double t, const double *x, size_t order, double *c, void *u) {
+static int oscillator_taylor(double t, const double *x, size_t order, double *c, double *gc,
+                        void *u) {
+  (void)gc;
   const double w = u ? *(const double *)u : OMEGA;
   (void)t;
   c[0] = x[0];
@@ -90,8 +94,8 @@ static void test_closed_forms(const shm_ode_method *m) {
   const double rtols[] = {1e-6, 1e-8, 1e-10}, times[] = {0.5, 1.0, 2.7, 6.3};
   for (size_t r = 0; r < 3; r++) {
     const double rtol = rtols[r];
-    shm_system dec = {1, decay_rhs, NULL, 0, NULL, NULL, NULL, decay_taylor};
-    shm_system osc = {2, oscillator_rhs, NULL, 0, NULL, NULL, NULL, oscillator_taylor};
+    shm_system dec = {1, decay_rhs, NULL, 0, NULL, NULL, NULL, decay_taylor, 0};
+    shm_system osc = {2, oscillator_rhs, NULL, 0, NULL, NULL, NULL, oscillator_taylor, 0};
     shm_ode *a = make(m, &dec, rtol), *b = make(m, &osc, rtol);
     const double xa0 = 1.3, xb0[2] = {0.0, 2.385};
     double x[2];
@@ -121,7 +125,7 @@ static void test_closed_forms(const shm_ode_method *m) {
 /* Output between steps: 2001 samples on [0, 10] from dense output, far
  * more samples than steps, each matching the closed form. */
 static void test_dense_output(const shm_ode_method *m) {
-  shm_system osc = {2, oscillator_rhs, NULL, 0, NULL, NULL, NULL, oscillator_taylor};
+  shm_system osc = {2, oscillator_rhs, NULL, 0, NULL, NULL, NULL, oscillator_taylor, 0};
   const double rtol = 1e-10, x0[2] = {0.0, 1.0};
   shm_ode *o = make(m, &osc, rtol);
   double x[2], worst = 0;
@@ -148,7 +152,7 @@ static void test_dense_output(const shm_ode_method *m) {
 static void test_order(const char *name, int series_order, int n0, int levels, double order,
                        double dense_order) {
   const shm_ode_method *m = shm_ode_method_find(name);
-  shm_system osc = {2, oscillator_rhs, NULL, 0, NULL, NULL, NULL, oscillator_taylor};
+  shm_system osc = {2, oscillator_rhs, NULL, 0, NULL, NULL, NULL, oscillator_taylor, 0};
   const double T = 2.0, x0[2] = {0.0, 1.0};
   double err[4], derr[4];
   mname = name;
@@ -202,7 +206,8 @@ static int kink_rhs(double t, const double *x, double *dx, void *u) {
 }
 
 /* The law at x continued: x + s below the surface, x e^s or x + 2.385 s above. */
-static int kink_taylor(double t, const double *x, size_t order, double *c, void *u) {
+static int kink_taylor(double t, const double *x, size_t order, double *c, double *gc,
+                        void *u) {
   const kink_ctx *kc = u;
   (void)t;
   c[0] = x[0];
@@ -211,6 +216,8 @@ static int kink_taylor(double t, const double *x, size_t order, double *c, void 
                : k > 0                  ? 0.0
                : x[0] < 1.0             ? 1.0
                                         : 2.385;
+  for (size_t k = 0; gc && k <= order; k++) /* g = x - 1 along the series */
+    gc[k] = c[k] - (k == 0 ? 1.0 : 0.0);
   return 0;
 }
 
@@ -229,9 +236,11 @@ static int kink_on_switch(double t, double *x, size_t which, void *u) {
   return 0;
 }
 
+/* The jump with the switching function's series (taylor finds the crossing
+ * on it: taylor_switching = jump), the kink without (on samples of the state). */
 static void test_switch(const shm_ode_method *m, int jump) {
   kink_ctx c = {jump, 0, 0, 0};
-  shm_system sys = {1, kink_rhs, NULL, 1, kink_g, kink_on_switch, &c, kink_taylor};
+  shm_system sys = {1, kink_rhs, NULL, 1, kink_g, kink_on_switch, &c, kink_taylor, jump};
   const double rtol = 1e-9, x0 = 0.3, ts = 0.7;
   shm_ode *o = make(m, &sys, rtol);
   double x;
@@ -267,7 +276,7 @@ static void osc_events(double t, const double *x, double *g, void *u) {
 
 static void test_events(const shm_ode_method *m) {
   double w = 1.0;
-  shm_system osc = {2, oscillator_rhs, NULL, 0, NULL, NULL, &w, oscillator_taylor};
+  shm_system osc = {2, oscillator_rhs, NULL, 0, NULL, NULL, &w, oscillator_taylor, 0};
   const double x0[2] = {0.0, 1.0};
   const int dir[2] = {0, +1};
   /* expected: pi (falling), 3pi/2 (cos rising), 2pi (rising), 3pi (falling) */
@@ -377,9 +386,11 @@ static int probe_jac(double t, const double *x, double *J, void *u) {
   return s->inner.jacobian(t, x, J, s->inner.user);
 }
 
-static int probe_taylor(double t, const double *x, size_t order, double *c, void *u) {
+static int probe_taylor(double t, const double *x, size_t order, double *c, double *gc,
+                        void *u) {
+  (void)gc;
   sw_probe *s = u;
-  return s->inner.taylor(t, x, order, c, s->inner.user);
+  return s->inner.taylor(t, x, order, c, gc, s->inner.user);
 }
 
 static void probe_g(double t, const double *x, double *g, void *u) {
@@ -461,7 +472,9 @@ static int nan_rhs(double t, const double *x, double *dx, void *u) {
 }
 
 /* The series of x' = -x (or NaN after t = 0.5, like nan_rhs). */
-static int nan_taylor(double t, const double *x, size_t order, double *c, void *u) {
+static int nan_taylor(double t, const double *x, size_t order, double *c, double *gc,
+                        void *u) {
+  (void)gc;
   (void)u;
   c[0] = x[0];
   for (size_t k = 0; k < order; k++)
@@ -469,8 +482,10 @@ static int nan_taylor(double t, const double *x, size_t order, double *c, void *
   return 0;
 }
 
-static int fatal_taylor(double t, const double *x, size_t order, double *c, void *u) {
-  decay_taylor(t, x, order, c, u);
+static int fatal_taylor(double t, const double *x, size_t order, double *c, double *gc,
+                        void *u) {
+  (void)gc;
+  decay_taylor(t, x, order, c, NULL, u);
   return t > 0.5 ? -1 : 0;
 }
 
@@ -489,9 +504,11 @@ static int flaky_rhs(double t, const double *x, double *dx, void *u) {
 }
 
 /* Every 5th series (after the first two) fails recoverably. */
-static int flaky_taylor(double t, const double *x, size_t order, double *c, void *u) {
+static int flaky_taylor(double t, const double *x, size_t order, double *c, double *gc,
+                        void *u) {
+  (void)gc;
   long *calls = u;
-  decay_taylor(t, x, order, c, NULL);
+  decay_taylor(t, x, order, c, NULL, NULL);
   return ++*calls > 2 && *calls % 5 == 0 ? 1 : 0;
 }
 
@@ -502,8 +519,10 @@ static int bounded_rhs(double t, const double *x, double *dx, void *u) {
   return t > 1.0 ? -7 : 0;
 }
 
-static int bounded_taylor(double t, const double *x, size_t order, double *c, void *u) {
-  decay_taylor(t, x, order, c, u);
+static int bounded_taylor(double t, const double *x, size_t order, double *c, double *gc,
+                        void *u) {
+  (void)gc;
+  decay_taylor(t, x, order, c, NULL, u);
   return t > 1.0 ? -7 : 0;
 }
 
@@ -513,7 +532,7 @@ static void test_errors(const shm_ode_method *m) {
   shm_ode_options opt;
   shm_ode_options_default(&opt);
   opt.max_steps = 5;
-  shm_system dec = {1, decay_rhs, NULL, 0, NULL, NULL, NULL, decay_taylor};
+  shm_system dec = {1, decay_rhs, NULL, 0, NULL, NULL, NULL, decay_taylor, 0};
   shm_ode *o = shm_ode_create(m, &dec, &opt);
   shm_ode_init(o, 0.0, &x0, HUGE_VAL);
   shm_status st = shm_ode_advance(o, 100.0, &x, NULL);
@@ -521,7 +540,7 @@ static void test_errors(const shm_ode_method *m) {
         "[%s] max_steps: status %d, message '%s'", mname, st, shm_ode_last_error(o));
   shm_ode_destroy(o);
 
-  shm_system nan_sys = {1, nan_rhs, NULL, 0, NULL, NULL, NULL, nan_taylor};
+  shm_system nan_sys = {1, nan_rhs, NULL, 0, NULL, NULL, NULL, nan_taylor, 0};
   o = make(m, &nan_sys, 1e-8);
   shm_ode_init(o, 0.0, &x0, HUGE_VAL);
   st = shm_ode_advance(o, 2.0, &x, NULL);
@@ -530,7 +549,7 @@ static void test_errors(const shm_ode_method *m) {
         shm_ode_last_error(o));
   shm_ode_destroy(o);
 
-  shm_system fatal = {1, fatal_rhs, NULL, 0, NULL, NULL, NULL, fatal_taylor};
+  shm_system fatal = {1, fatal_rhs, NULL, 0, NULL, NULL, NULL, fatal_taylor, 0};
   o = make(m, &fatal, 1e-8);
   shm_ode_init(o, 0.0, &x0, HUGE_VAL);
   st = shm_ode_advance(o, 2.0, &x, NULL);
@@ -540,7 +559,7 @@ static void test_errors(const shm_ode_method *m) {
   shm_ode_destroy(o);
 
   long calls = 0;
-  shm_system flaky = {1, flaky_rhs, NULL, 0, NULL, NULL, &calls, flaky_taylor};
+  shm_system flaky = {1, flaky_rhs, NULL, 0, NULL, NULL, &calls, flaky_taylor, 0};
   o = make(m, &flaky, 1e-8);
   shm_ode_init(o, 0.0, &x0, HUGE_VAL);
   st = shm_ode_advance(o, 2.0, &x, NULL);
@@ -548,7 +567,7 @@ static void test_errors(const shm_ode_method *m) {
   CHECK_NEAR(x, exp(-2 * LAMBDA), 300 * 1e-8, "after recoverable failures");
   shm_ode_destroy(o);
 
-  shm_system bounded = {1, bounded_rhs, NULL, 0, NULL, NULL, NULL, bounded_taylor};
+  shm_system bounded = {1, bounded_rhs, NULL, 0, NULL, NULL, NULL, bounded_taylor, 0};
   o = make(m, &bounded, 1e-8);
   shm_ode_init(o, 0.0, &x0, 1.0);
   st = shm_ode_advance(o, 0.37, &x, NULL);
@@ -561,10 +580,65 @@ static void test_errors(const shm_ode_method *m) {
   shm_ode_destroy(o);
 }
 
+/* A surface the solution crosses and crosses back within one long step:
+ * sin t = 0.999 around t = pi/2 and 5 pi/2 (each excursion 0.089 s of a
+ * step of ~1 s at rtol 1e-6), found on the switching function's series. */
+static int graze_taylor(double t, const double *x, size_t order, double *c, double *gc,
+                        void *u) {
+  const double w = 1.0;
+  oscillator_taylor(t, x, order, c, NULL, (void *)&w);
+  for (size_t k = 0; gc && k <= order; k++)
+    gc[k] = c[2 * k] - (k == 0 ? 0.999 : 0.0);
+  (void)u;
+  return 0;
+}
+
+static void graze_g(double t, const double *x, double *g, void *u) {
+  (void)t;
+  (void)u;
+  g[0] = x[0] - 0.999;
+}
+
+static int graze_rhs(double t, const double *x, double *dx, void *u) {
+  const double w = 1.0;
+  (void)u;
+  return oscillator_rhs(t, x, dx, (void *)&w);
+}
+
+static int graze_switch(double t, double *x, size_t which, void *u) {
+  double *times = u;
+  (void)x;
+  (void)which;
+  const int i = (int)times[0]++;
+  if (i < 4)
+    times[1 + i] = t;
+  return 0;
+}
+
+static void test_taylor_grazing(void) {
+  double times[5] = {0};
+  shm_system sys = {2, graze_rhs, NULL, 1, graze_g, graze_switch, times, graze_taylor, 1};
+  const double x0[2] = {0.0, 1.0}, d = acos(0.999);
+  const double want[4] = {M_PI / 2 - d, M_PI / 2 + d, 2.5 * M_PI - d, 2.5 * M_PI + d};
+  mname = "taylor";
+  shm_ode *o = make(shm_ode_method_find("taylor"), &sys, 1e-6);
+  double x[2];
+  shm_ode_init(o, 0.0, x0, HUGE_VAL);
+  CHECK(shm_ode_advance(o, 10.0, x, NULL) == SHM_OK, "grazing: %s", shm_ode_last_error(o));
+  shm_ode_stats st;
+  shm_ode_get_stats(o, &st);
+  CHECK(times[0] == 4, "grazing: %g crossings of sin t = 0.999 in [0, 10], want 4", times[0]);
+  for (int i = 0; i < 4 && i < (int)times[0]; i++)
+    CHECK_NEAR(times[1 + i], want[i], 1e-6, "grazing crossing time"); /* x error 1e-9, x' 0.045 */
+  CHECK(st.steps < 40, "[taylor] grazing: %ld steps (the excursions lie inside long steps)",
+        st.steps);
+  shm_ode_destroy(o);
+}
+
 /* The taylor method on a system without Taylor coefficients: refused at
  * create, not at the first step. */
 static void test_taylor_needs_series(void) {
-  shm_system dec = {1, decay_rhs, NULL, 0, NULL, NULL, NULL, NULL};
+  shm_system dec = {1, decay_rhs, NULL, 0, NULL, NULL, NULL, NULL, 0};
   mname = "taylor";
   shm_ode *o = shm_ode_create(shm_ode_method_find("taylor"), &dec, NULL);
   CHECK(o == NULL, "taylor created for a system without Taylor coefficients");
@@ -593,6 +667,7 @@ int main(void) {
   test_order("taylor", 4, 10, 4, 4.0, 4.0); /* series of order 4: local error h^5 */
   test_order("taylor", 7, 5, 3, 7.0, 7.0);
   test_taylor_needs_series();
+  test_taylor_grazing();
   test_somieski_agreement();
   test_threads();
   printf("%d checks, %d failures\n", checks, failures);

@@ -2,8 +2,9 @@
  * functions they expand (series summed inside the radius of convergence vs
  * libm), and the somieski model's Taylor coefficients against its own
  * right-hand side (c1 = f), its analytic Jacobian (c2 = J f / 2) and a
- * dop853 integration at rtol 1e-13 over a short step, in every region of
- * the tyre laws and every friction mode. */
+ * dop853 integration at rtol 1e-13 over a short step, and the series of its
+ * switching functions against the functions of the summed state, in every
+ * region of the tyre laws and every friction mode. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -94,7 +95,7 @@ static void check_state(const double *p, const double *x, unsigned mode, const c
   const shm_model *m = &shm_model_somieski;
   const size_t order = 20;
   double c[(order + 1) * 3], f[3], J[9];
-  CHECK(m->taylor(0, x, p, mode, order, c) == 0);
+  CHECK(m->taylor(0, x, p, mode, order, c, NULL) == 0);
   m->rhs(0, x, f, p, mode);
   m->jacobian(0, x, J, p, mode);
   for (int i = 0; i < 3; i++) {
@@ -123,6 +124,18 @@ static void check_state(const double *p, const double *x, unsigned mode, const c
   CHECK(st.switches == 0);
   for (int i = 0; i < 3; i++)
     CHECK_CLOSE(xs[i], xe[i], 1e-11, 1e-13);
+  /* the switching functions' series (the same c with gc) summed at h:
+   * the switching functions of the summed state */
+  double c2[(order + 1) * 3], gc[6 * (order + 1)], g[6];
+  CHECK(m->taylor(0, x, p, mode, order, c2, gc) == 0);
+  CHECK(memcmp(c, c2, sizeof c) == 0);
+  m->switching(h, xs, p, mode, g);
+  for (int k = 0; k < 6; k++) {
+    double acc = gc[k * (order + 1) + order];
+    for (size_t j = order; j-- > 0;)
+      acc = acc * h + gc[k * (order + 1) + j];
+    CHECK_CLOSE(acc, g[k], 1e-11, 1e-9);
+  }
   if (check_failed)
     fprintf(stderr, "  (state %s)\n", what);
 }

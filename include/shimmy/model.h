@@ -66,7 +66,7 @@ typedef int (*shm_rhs_fn)(double t, const double *x, double *dx, const double *p
 typedef int (*shm_jac_fn)(double t, const double *x, double *jac, const double *p,
                           unsigned mode);
 typedef int (*shm_taylor_fn)(double t, const double *x, const double *p, unsigned mode,
-                             size_t order, double *c);
+                             size_t order, double *c, double *gc);
 
 /* The most kinks a static law may list (shm_nonlinearity.kinks). */
 #define SHM_NL_MAX_KINKS 8
@@ -175,9 +175,14 @@ typedef struct shm_model {
    * c[k n_states + i] = x_i^(k)(t) / k!, c[0..n_states-1] = x. The law of
    * each non-smooth term is the one on the side of its switching surface
    * where x is (on a surface: the side it is moving to), continued
-   * analytically past the surface. Enables the "taylor" integrator. NULL:
+   * analytically past the surface; gc: see taylor_switching. Enables the
+   * "taylor" integrator. NULL:
    * the model does not give them. */
   shm_taylor_fn taylor;
+  /* 1 if taylor also gives, when gc is not NULL, the series of the
+   * switching functions along the solution, gc[k (order + 1) + j] (the
+   * integrator then finds crossings on these polynomials); 0: it ignores gc. */
+  int taylor_switching;
 } shm_model;
 
 /* The registry. */

@@ -25,8 +25,10 @@
  *                 callback (automatic differentiation, taylor.h), step from
  *                 the last two coefficients (Jorba & Zou 2005), the series
  *                 itself as dense output; a step that crosses a switching
- *                 surface ends on it without a retake. Smooth or kinked
- *                 systems of a few states at tight tolerances.
+ *                 surface ends on it without a retake, the crossings found
+ *                 on the switching functions' own series when the system
+ *                 gives them (taylor_switching). Smooth or kinked systems
+ *                 of a few states.
  *   "cvode"       SUNDIALS CVODE, BDF with Newton and a dense direct solver
  *                 (stiff problems); "cvode-adams": Adams-Moulton, fixed point.
  */
@@ -60,7 +62,13 @@ typedef struct {
    * `order`, c[k n + i] = x_i^(k)(t) / k! (c[0..n-1] = x), with each side of
    * a switching surface continued analytically past it (taylor.h). Return
    * as rhs. Required by the "taylor" method, unused by the others. */
-  int (*taylor)(double t, const double *x, size_t order, double *c, void *user);
+  /* gc: NULL, or (if taylor_switching is set) the series of the switching
+   * functions along the solution, gc[k (order + 1) + j]. */
+  int (*taylor)(double t, const double *x, size_t order, double *c, double *gc, void *user);
+  /* 1 if taylor fills gc: the taylor method then finds the crossings of a
+   * step on these polynomials (none missed between samples); else it checks
+   * samples of the state. */
+  int taylor_switching;
 } shm_system;
 
 /* User events: n functions g[n] at (t, x); direction[i] = +1 rising only,

@@ -150,75 +150,97 @@ static int inside(double alpha, double alpha1, double limit) {
  * series of psi, psi_dot and y1 (c[3k + i]): with r = y1/sigma,
  * u = 1 + r^2, alpha = atan r (alpha' = r'/u), th = pi alpha/alpha_g,
  * Fy/Fz = cFa alpha or +-cFa delta, Mz/Fz = cMa (alpha_g/pi) sin th or 0
- * (the branch at x, continued), M = c P + (k + kappa/V) W + Fz (Mz - e Fy)
- * + M5 (constant in a slip mode), P[k+1] = W[k]/(k+1),
- * W[k+1] = M[k]/(Iz (k+1)), Y[k+1] = (V P[k] + (e - a) W[k] - (V/sigma) Y[k])/(k+1).
- * In STICK psi and psi_dot are constant. Cost: 4 products of series per
- * order inside both limits, none outside both (the laws are then linear). */
+ * (the branch at x, continued), the tyre moment T = Fz (Mz - e Fy),
+ * M = c P + (k + kappa/V) W + T + M5 (M5 constant in a slip mode),
+ * P[k+1] = W[k]/(k+1), W[k+1] = M[k]/(Iz (k+1)),
+ * Y[k+1] = (V P[k] + (e - a) W[k] - (V/sigma) Y[k])/(k+1); in STICK psi and
+ * psi_dot are constant. The switching functions' series (gc, model.h):
+ * alpha -+ delta, alpha -+ alpha_g; friction: the constant 1 without it,
+ * psi_dot while slipping, c psi + T -+ Md in STICK. Cost: 4 products of
+ * series per order inside both limits, one (alpha) outside both, where the
+ * dynamics are linear (none without gc). */
 static int somieski_taylor(double t, const double *x, const double *p, unsigned mode,
-                           size_t order, double *c) {
+                           size_t order, double *c, double *gc) {
   (void)t;
   enum { P = SHM_SOM_PSI, W = SHM_SOM_PSI_DOT, Y = SHM_SOM_Y1, N = SHM_SOM_NSTATES };
+  enum { MAXO = SHM_TAYLOR_MAX_ORDER + 1 };
   const double V = p[SHM_SOM_V], sigma = p[SHM_SOM_SIGMA], Fz = p[SHM_SOM_FZ];
   const double Iz = p[SHM_SOM_IZ], e = p[SHM_SOM_E], ag = p[SHM_SOM_ALPHA_G];
   const double cpsi = p[SHM_SOM_C], cw = p[SHM_SOM_K] + p[SHM_SOM_KAPPA] / V;
-  const double ea = e - p[SHM_SOM_A], Vs = V / sigma;
+  const double ea = e - p[SHM_SOM_A], Vs = V / sigma, Md = p[SHM_SOM_MD];
+  const int stick = mode == SHM_SOM_STICK;
   if (order > SHM_TAYLOR_MAX_ORDER)
     return -1;
   for (size_t i = 0; i < N; i++)
     c[i] = x[i];
-  if (mode == SHM_SOM_STICK) {
-    for (size_t k = 0; k < order; k++) {
-      const double *ck = c + N * k;
-      double *cn = c + N * (k + 1);
-      cn[P] = cn[W] = 0.0;
-      cn[Y] = (V * ck[P] - Vs * ck[Y]) / (double)(k + 1);
-    }
-    return 0;
-  }
-  /* r, u and the derivative series (taylor.h) dal[j] = j alpha[j],
-   * dth[j] = j th[j] */
-  double r[SHM_TAYLOR_MAX_ORDER + 1], u[SHM_TAYLOR_MAX_ORDER + 1];
-  double dal[SHM_TAYLOR_MAX_ORDER + 1], dth[SHM_TAYLOR_MAX_ORDER + 1];
-  double sn[SHM_TAYLOR_MAX_ORDER + 1], cs[SHM_TAYLOR_MAX_ORDER + 1];
+  /* r, u, alpha and the derivative series (taylor.h) dal[j] = j alpha[j],
+   * dth[j] = j th[j]; T the tyre moment */
+  double r[MAXO], u[MAXO], al[MAXO], dal[MAXO], dth[MAXO], sn[MAXO], cs[MAXO], T[MAXO];
   r[0] = x[Y] / sigma;
   u[0] = 1.0 + r[0] * r[0];
-  const double al0 = atan(r[0]);
-  const double alpha1 = (V * x[P] + ea * x[W] - Vs * x[Y]) / (sigma * u[0]);
-  const int lin_fy = inside(al0, alpha1, p[SHM_SOM_DELTA]);
-  const int sin_mz = inside(al0, alpha1, ag);
-  const int need_alpha = lin_fy || sin_mz;
+  al[0] = atan(r[0]);
+  dal[0] = dth[0] = 0.0;
+  const double alpha1 = (V * x[P] + (stick ? 0.0 : ea * x[W]) - Vs * x[Y]) / (sigma * u[0]);
+  const int lin_fy = inside(al[0], alpha1, p[SHM_SOM_DELTA]);
+  const int sin_mz = inside(al[0], alpha1, ag);
+  const int need_T = !stick || (gc && Md != 0.0);
+  const int need_alpha = gc || (need_T && (lin_fy || sin_mz));
   const double kfy = Fz * e * p[SHM_SOM_CFA], kmz = Fz * p[SHM_SOM_CMA] * ag / M_PI;
-  const double fy0 = lin_fy ? al0 : copysign(p[SHM_SOM_DELTA], al0);
-  const double th0 = M_PI * al0 / ag, pi_ag = M_PI / ag;
+  const double th0 = M_PI * al[0] / ag, pi_ag = M_PI / ag;
   sn[0] = sin_mz ? sin(th0) : 0.0;
   cs[0] = sin_mz ? cos(th0) : 0.0;
-  double M5 = 0.0;
-  if (p[SHM_SOM_MD] != 0.0)
-    M5 = friction_moment(p, x, mode);
-  for (size_t k = 0; k < order; k++) {
+  T[0] = kmz * sn[0] - kfy * (lin_fy ? al[0] : copysign(p[SHM_SOM_DELTA], al[0]));
+  const double M5 = Md != 0.0 && !stick ? friction_moment(p, x, mode) : 0.0;
+  for (size_t k = 0;; k++) {
     const double *ck = c + N * k;
-    double *cn = c + N * (k + 1);
-    double M = cpsi * ck[P] + cw * ck[W];
-    if (k == 0) {
-      M += kmz * sn[0] - kfy * fy0 + M5;
-    } else if (need_alpha) {
+    if (k > 0 && need_alpha) { /* the k-th coefficients of alpha and T */
       r[k] = ck[Y] / sigma;
-      const double alk = shm_tay_atan(r, u, dal, k);
-      dal[k] = (double)k * alk;
+      al[k] = shm_tay_atan(r, u, dal, k);
+      dal[k] = (double)k * al[k];
       u[k] = shm_tay_sqr(r, k);
-      if (lin_fy)
-        M -= kfy * alk;
-      if (sin_mz) {
+      T[k] = lin_fy && need_T ? -kfy * al[k] : 0.0;
+      if (sin_mz && need_T) {
         dth[k] = pi_ag * dal[k];
         shm_tay_sincos(dth, sn, cs, k);
-        M += kmz * sn[k];
+        T[k] += kmz * sn[k];
       }
+    } else if (k > 0) {
+      T[k] = 0.0;
     }
+    if (k == order)
+      break;
+    double *cn = c + N * (k + 1);
     const double inv = 1.0 / (double)(k + 1);
+    if (stick) {
+      cn[P] = cn[W] = 0.0;
+      cn[Y] = (V * ck[P] - Vs * ck[Y]) * inv;
+      continue;
+    }
+    const double M = cpsi * ck[P] + cw * ck[W] + T[k] + (k == 0 ? M5 : 0.0);
     cn[P] = ck[W] * inv;
     cn[W] = M / Iz * inv;
     cn[Y] = (V * ck[P] + ea * ck[W] - Vs * ck[Y]) * inv;
+  }
+  if (!gc)
+    return 0;
+  const size_t L = order + 1;
+  const double lim[4] = {p[SHM_SOM_DELTA], -p[SHM_SOM_DELTA], ag, -ag};
+  for (size_t i = 0; i < 4; i++)
+    for (size_t k = 0; k <= order; k++)
+      gc[i * L + k] = k == 0 ? al[0] - lim[i] : al[k];
+  double *g4 = gc + SW_FRICTION * L, *g5 = gc + SW_FRICTION_NEG * L;
+  for (size_t k = 0; k <= order; k++) {
+    const double c0 = k == 0 ? 1.0 : 0.0;
+    if (Md == 0.0) {
+      g4[k] = g5[k] = c0;
+    } else if (stick) {
+      const double Mo = cpsi * c[N * k + P] + T[k];
+      g4[k] = Mo - Md * c0;
+      g5[k] = Mo + Md * c0;
+    } else {
+      g4[k] = c[N * k + W];
+      g5[k] = c0;
+    }
   }
   return 0;
 }
@@ -427,4 +449,5 @@ const shm_model shm_model_somieski = {
     .nonlin = somieski_nonlin,
     .rhs_quasi = somieski_rhs_quasi,
     .taylor = somieski_taylor,
+    .taylor_switching = 1,
 };

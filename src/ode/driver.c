@@ -332,6 +332,127 @@ static void accept(shm_ode *o, double t_end, const double *x_end) {
   scan_events(o, t0);
 }
 
+/* Sub-intervals of a step in which a switching function's series is
+ * examined (series_bracket). */
+#define SHM_ODE_SERIES_PIECES 4
+
+/* The polynomial a[0..N] and its derivative at s, in one Horner pass. */
+static double poly_at(const double *a, size_t N, double s, double *deriv) {
+  double v = a[N], d = 0.0;
+  for (size_t j = N; j-- > 0;) {
+    d = d * s + v;
+    v = v * s + a[j];
+  }
+  *deriv = d;
+  return v;
+}
+
+/* The extremum of the polynomial in (sa, sb), where its derivative changes
+ * sign from da to db: Illinois on the derivative, to 1e-6 of the interval. */
+static double poly_extremum(const double *a, size_t N, double sa, double da, double sb,
+                            double db) {
+  const double tol = 1e-6 * (sb - sa);
+  int side = 0;
+  for (int it = 0; it < 40 && sb - sa > tol; it++) {
+    const double s = fmax(sa, fmin(sb, sb - db * (sb - sa) / (db - da)));
+    double d;
+    (void)poly_at(a, N, s, &d);
+    if (d == 0.0)
+      return s;
+    if ((d > 0) == (db > 0)) {
+      sb = s;
+      db = d;
+      if (side == 1)
+        da *= 0.5;
+      side = 1;
+    } else {
+      sa = s;
+      da = d;
+      if (side == -1)
+        db *= 0.5;
+      side = -1;
+    }
+  }
+  return 0.5 * (sa + sb);
+}
+
+/* The first sign change of component k in the step [t0, te] from its series
+ * a[0..N] at t0 (the method's switching_series), into the family's bracket
+ * arrays. None if |a0| exceeds the bound B = sum_{j>=1} |a_j| h^j of the rest;
+ * else the polynomial and its derivative at the ends of
+ * SHM_ODE_SERIES_PIECES equal pieces of the step: a piece whose ends differ
+ * in sign holds a crossing, and a piece whose derivative changes sign, its
+ * extremum: where that is past zero, the crossing comes before it (so an
+ * excursion across a surface and back within a piece is found, unless the
+ * derivative changes sign twice in one piece). The bracket is then checked
+ * on the state itself (the series and g of the interpolated state differ by
+ * the truncation error); if they disagree, the ends of the step decide. A
+ * component masked at the start (zero there) has the sign of its derivative
+ * there. */
+static void series_bracket(shm_ode *o, size_t k, const double *a, size_t N, double t0,
+                           double te, double B) {
+  fn_set *s = &o->sw;
+  const double h = te - t0;
+  const int masked = s->mask[k];
+  s->br_found[k] = BR_OPEN;
+  double sa = 0, sb = 0, db = 0;
+  int found = 0;
+  if (masked || fabs(a[0]) <= B) {
+    double s0 = 0, d0 = a[1];
+    double v0 = masked ? (d0 > 0 ? DBL_MIN : -DBL_MIN) : a[0]; /* the side it leaves to */
+    for (int i = 1; i <= SHM_ODE_SERIES_PIECES && !found && v0 != 0.0; i++) {
+      const double s1 = h * i / SHM_ODE_SERIES_PIECES;
+      double d1;
+      const double v1 = poly_at(a, N, s1, &d1);
+      if (crossed(v0, v1)) {
+        found = 1;
+        sa = s0;
+        sb = s1;
+        db = d1;
+      } else if ((d0 > 0) != (d1 > 0) && d0 != 0.0 && (v0 > 0) == (d0 < 0)) {
+        /* the derivative changes sign, from heading towards zero */
+        const double se = poly_extremum(a, N, s0, d0, s1, d1);
+        double de;
+        const double ve = poly_at(a, N, se, &de);
+        if (crossed(v0, ve)) {
+          found = 1;
+          sa = s0;
+          sb = se;
+          db = de;
+        }
+      }
+      s0 = s1;
+      v0 = v1;
+      d0 = d1;
+    }
+  }
+  if (found && masked && sa == 0) { /* left zero and came back: from its extremum */
+    found = (a[1] > 0) != (db > 0) && a[1] != 0.0;
+    if (found)
+      sa = poly_extremum(a, N, 0.0, a[1], sb, db);
+  }
+  if (found) {
+    const double ta = sa == 0 ? t0 : t0 + sa, tb = sb >= h ? te : t0 + sb;
+    const double ga = sa == 0 ? s->g0[k] : eval_at(o, KIND_SWITCH, k, ta);
+    const double gb = sb >= h ? s->g1[k] : eval_at(o, KIND_SWITCH, k, tb);
+    if (ga != 0.0 && crossed(ga, gb)) {
+      s->br_found[k] = BR_FOUND;
+      s->br_ta[k] = ta;
+      s->br_ga[k] = ga;
+      s->br_tb[k] = tb;
+      s->br_gb[k] = gb;
+      return;
+    }
+  }
+  if (!masked && crossed(s->g0[k], s->g1[k])) {
+    s->br_found[k] = BR_FOUND;
+    s->br_ta[k] = t0;
+    s->br_ga[k] = s->g0[k];
+    s->br_tb[k] = te;
+    s->br_gb[k] = s->g1[k];
+  }
+}
+
 /* The first sign change of each switching function in the trial step
  * [t0, te], into the bracket arrays of the family (br_*): the method's
  * samples_in_step interior points of the interpolant split the step, so
@@ -342,6 +463,27 @@ static void accept(shm_ode *o, double t_end, const double *x_end) {
  * change, in [br_ta[k], br_tb[k]] with the values br_ga[k], br_gb[k]. */
 static void bracket_changes(shm_ode *o, double t0, double te) {
   fn_set *s = &o->sw;
+  size_t N = 0;
+  const double *gc =
+      o->method->switching_series ? o->method->switching_series(o->ws, &N) : NULL;
+  if (gc) {
+    const double h = te - t0;
+    double B = 0;
+    for (size_t k = 0; k < s->n; k++) {
+      const double *a = gc + k * (N + 1);
+      /* functions that differ by a constant (alpha -+ limit) share B */
+      if (k == 0 || memcmp(a + 1, a - N, N * sizeof(double)) != 0) {
+        double hp = 1;
+        B = 0;
+        for (size_t j = 1; j <= N; j++) {
+          hp *= h;
+          B += fabs(a[j]) * hp;
+        }
+      }
+      series_bracket(o, k, a, N, t0, te, B);
+    }
+    return;
+  }
   const int m = o->method->samples_in_step;
   size_t open = 0;
   for (size_t k = 0; k < s->n; k++) {

@@ -42,6 +42,10 @@ struct shm_ode_method {
   int samples_in_step;
   /* 1: create needs sys->taylor (the method evaluates nothing else). */
   int needs_series;
+  /* Optional: the series of the switching functions of the last step at its
+   * start t_prev (sys->taylor_switching), n_switch x (order + 1), and its
+   * order; NULL if there are none (then the driver samples the step). */
+  const double *(*switching_series)(const void *ws, size_t *order);
 };
 
 extern const shm_ode_method shm_ode_dopri5;

@@ -7,7 +7,10 @@
  * same order. Nothing is evaluated past the start, so a step that crosses a
  * switching surface is exact up to it: the driver cuts it at the surface
  * (dense_to_surface) instead of retaking it, and the next step expands the
- * law of the far side.
+ * law of the far side. If the system's taylor gives the switching
+ * functions' series too (taylor_switching), they go to the driver, which
+ * finds crossings on them (switching_series); else it checks
+ * SHM_TAY_SURFACE_SAMPLES interior points of the state.
  * Step size (Jorba & Zou 2005, s. 3.2): with the weights w_i = atol +
  * rtol |x_i| and the scaled sizes C_k = max_i |c_k,i| / w_i of the last two
  * coefficients, h = SAFE min(C_{N-1}^(-1/(N-1)), C_N^(-1/N)): the last terms
@@ -50,6 +53,7 @@ typedef struct {
   double *x;        /* state at t */
   double *c;        /* the last step's series at t_prev, c[k n + i] */
   double *ct;       /* the same by component, ct[i (order + 1) + k], for Horner */
+  double *gc;       /* the switching functions' series (sys->taylor_switching), or NULL */
   long steps, rejected, nexp;
 } tay_ws;
 
@@ -82,6 +86,14 @@ static void *tay_create(const shm_system *sys, const shm_ode_options *opt) {
   }
   w->c = w->x + w->n;
   w->ct = w->c + (w->order + 1) * w->n;
+  if (sys->taylor_switching && sys->n_switch) {
+    w->gc = calloc((w->order + 1) * sys->n_switch, sizeof(double));
+    if (!w->gc) {
+      free(w->x);
+      free(w);
+      return NULL;
+    }
+  }
   return w;
 }
 
@@ -90,6 +102,7 @@ static void tay_destroy(void *ws) {
   if (!w)
     return;
   free(w->x);
+  free(w->gc);
   free(w);
 }
 
@@ -139,7 +152,7 @@ static shm_status tay_step(void *ws, double t_limit, char *msg, size_t len) {
   int rc;
   for (int tries = 0;; tries++) {
     w->nexp++;
-    rc = w->sys->taylor(w->t, w->x, N, w->c, w->sys->user);
+    rc = w->sys->taylor(w->t, w->x, N, w->c, w->gc, w->sys->user);
     if (rc <= 0 || tries == SHM_TAY_MAX_RETRY)
       break;
     w->rejected++;
@@ -195,6 +208,12 @@ static void tay_interpolate(void *ws, double t, double *x) {
   sum_series(w, t - w->t_prev, x);
 }
 
+static const double *tay_switching_series(const void *ws, size_t *order) {
+  const tay_ws *w = ws;
+  *order = w->order;
+  return w->gc;
+}
+
 static void tay_stats(const void *ws, shm_ode_stats *st) {
   const tay_ws *w = ws;
   st->steps = w->steps;
@@ -218,4 +237,5 @@ const shm_ode_method shm_ode_taylor = {
     .dense_to_surface = 1,
     .samples_in_step = SHM_TAY_SURFACE_SAMPLES,
     .needs_series = 1,
+    .switching_series = tay_switching_series,
 };

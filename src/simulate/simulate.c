@@ -18,9 +18,10 @@ static int model_jac(double t, const double *x, double *jac, void *user) {
   return c->model->jacobian(t, x, jac, c->p, c->mode);
 }
 
-static int model_taylor(double t, const double *x, size_t order, double *c, void *user) {
+static int model_taylor(double t, const double *x, size_t order, double *c, double *gc,
+                        void *user) {
   shm_model_ctx *c_ = user;
-  const int rc = c_->model->taylor(t, x, c_->p, c_->mode, order, c);
+  const int rc = c_->model->taylor(t, x, c_->p, c_->mode, order, c, gc);
   if (rc != 0)
     c_->rhs_status = rc;
   return rc;
@@ -52,6 +53,7 @@ void shm_model_system(shm_model_ctx *ctx, shm_system *sys) {
   sys->on_switch = model_on_switch;
   sys->user = ctx;
   sys->taylor = m->taylor ? model_taylor : NULL;
+  sys->taylor_switching = m->taylor && m->taylor_switching && m->switching;
 }
 
 /* Output y at (t, x) into y (if the model has outputs) and hand it out. */
