@@ -172,8 +172,10 @@ static shm_status tay_step(void *ws, double t_limit, char *msg, size_t len) {
     snprintf(msg, len, "non-finite Taylor coefficient at t = %.17g", w->t);
     return SHM_ENONFINITE;
   }
-  double h = fmin(c1 > 0 ? pow(c1, -1.0 / (double)(N - 1)) : HUGE_VAL,
-                  c2 > 0 ? pow(c2, -1.0 / (double)N) : HUGE_VAL);
+  /* min(c1^(-1/(N-1)), c2^(-1/N)) from one exp (cheaper than two pow) */
+  const double l1 = c1 > 0 ? -log(c1) / (double)(N - 1) : HUGE_VAL;
+  const double l2 = c2 > 0 ? -log(c2) / (double)N : HUGE_VAL;
+  double h = exp(fmin(l1, l2));
   h = isfinite(h) ? SHM_TAY_SAFE * h : fmin(t_limit - w->t, fmax(1.0, fabs(w->t)));
   if (w->h_init > 0 && w->t_prev == w->t && w->steps == 0)
     h = fmin(h, w->h_init);
