@@ -9,23 +9,43 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+/* Rows are laid out in buf and handed to stdio a block at a time: a
+ * fputs/fputc per field and separator cost more than formatting the number
+ * (callgrind: ~190 instructions a field). The block is small on purpose:
+ * each fresh 4 KiB page a process touches costs about as much as a write()
+ * of it here, so a large buffer is slower than a few more system calls. */
+#define CSV_BUF 16384
+#define NUM_MAX 32 /* longest number text (dtoa.cc), with room to spare */
+
 struct shm_csv {
   shm_atomic_file af;
   FILE *out;
   int to_stdout;
   int fields; /* fields written in the current row */
+  size_t len; /* bytes waiting in buf */
+  char buf[CSV_BUF];
 };
 
-/* Implemented in dtoa.cc (std::to_chars, shortest round-trip). */
-int shm_dtoa_shortest(double v, char *buf, int len);
+/* Implemented in dtoa.cc (std::to_chars, shortest round-trip): the text of a
+ * finite v into buf[32], without a terminating zero; its length, or -1. */
+int shm_dtoa_shortest(double v, char *buf);
+
+/* The text of v into p[NUM_MAX] (no terminating zero); its length. */
+static size_t format_double(char *p, double v) {
+  if (!isfinite(v)) {
+    const char *s = isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
+    const size_t n = strlen(s);
+    memcpy(p, s, n);
+    return n;
+  }
+  const int n = shm_dtoa_shortest(v, p);
+  return n >= 0 ? (size_t)n : (size_t)snprintf(p, NUM_MAX, "%.17g", v);
+}
 
 void shm_format_double(char *buf, size_t len, double v) {
-  if (!isfinite(v)) {
-    snprintf(buf, len, "%s", isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf"));
-    return;
-  }
-  if (shm_dtoa_shortest(v, buf, (int)len) != 0)
-    snprintf(buf, len, "%.17g", v);
+  char num[NUM_MAX];
+  const size_t n = format_double(num, v);
+  snprintf(buf, len, "%.*s", (int)n, num);
 }
 
 shm_status shm_atomic_open(shm_atomic_file *af, const char *path, const char *mode,
@@ -86,7 +106,16 @@ void shm_atomic_discard(shm_atomic_file *af) {
 }
 
 shm_csv *shm_csv_open(const char *path, shm_error *err) {
-  shm_csv *csv = calloc(1, sizeof *csv);
+  /* malloc, not calloc: clearing buf would touch its pages for nothing. */
+  shm_csv *csv = malloc(sizeof *csv);
+  if (csv) {
+    csv->out = NULL;
+    csv->to_stdout = 0;
+    csv->fields = 0;
+    csv->len = 0;
+    csv->af.f = NULL;
+    csv->af.tmp[0] = '\0';
+  }
   if (!csv) {
     shm_error_set(err, SHM_ENOMEM, "out of memory");
     return NULL;
@@ -104,7 +133,37 @@ shm_csv *shm_csv_open(const char *path, shm_error *err) {
   return csv;
 }
 
+/* Hand the bytes waiting in buf to stdio. */
+static void spill(shm_csv *csv) {
+  if (csv->len)
+    fwrite(csv->buf, 1, csv->len, csv->out);
+  csv->len = 0;
+}
+
+/* Room for n more bytes at buf + len (n <= CSV_BUF). */
+static char *room(shm_csv *csv, size_t n) {
+  if (csv->len + n > sizeof csv->buf)
+    spill(csv);
+  return csv->buf + csv->len;
+}
+
+static void put(shm_csv *csv, const char *s, size_t n) {
+  if (n > sizeof csv->buf) {
+    spill(csv);
+    fwrite(s, 1, n, csv->out);
+    return;
+  }
+  memcpy(room(csv, n), s, n);
+  csv->len += n;
+}
+
+static void put_char(shm_csv *csv, char c) {
+  *room(csv, 1) = c;
+  csv->len++;
+}
+
 void shm_csv_comment(shm_csv *csv, const char *fmt, ...) {
+  spill(csv);
   va_list ap;
   va_start(ap, fmt);
   fputs("# ", csv->out);
@@ -130,39 +189,44 @@ void shm_csv_provenance(shm_csv *csv, const char *command, const shm_params *ps,
 
 static void sep(shm_csv *csv) {
   if (csv->fields++)
-    fputc(',', csv->out);
+    put_char(csv, ',');
 }
 
 void shm_csv_str(shm_csv *csv, const char *s) {
   sep(csv);
   if (strpbrk(s, ",\"\n")) {
-    fputc('"', csv->out);
+    put_char(csv, '"');
     for (; *s; s++) {
       if (*s == '"')
-        fputc('"', csv->out);
-      fputc(*s, csv->out);
+        put_char(csv, '"');
+      put_char(csv, *s);
     }
-    fputc('"', csv->out);
+    put_char(csv, '"');
   } else {
-    fputs(s, csv->out);
+    put(csv, s, strlen(s));
   }
 }
 
 void shm_csv_num(shm_csv *csv, double v) {
-  char buf[32];
-  shm_format_double(buf, sizeof buf, v);
-  sep(csv);
-  fputs(buf, csv->out);
+  char *p = room(csv, 1 + NUM_MAX);
+  if (csv->fields++)
+    *p++ = ',';
+  p += format_double(p, v);
+  csv->len = (size_t)(p - csv->buf);
 }
 
 void shm_csv_int(shm_csv *csv, long v) {
+  char num[24];
   sep(csv);
-  fprintf(csv->out, "%ld", v);
+  put(csv, num, (size_t)snprintf(num, sizeof num, "%ld", v));
 }
 
 void shm_csv_end_row(shm_csv *csv) {
-  fputc('\n', csv->out);
+  put_char(csv, '\n');
   csv->fields = 0;
+  /* Standard output gets each row as it ends, as stdio would have had it. */
+  if (csv->to_stdout)
+    spill(csv);
 }
 
 void shm_csv_header(shm_csv *csv, size_t n, const char *const *names) {
@@ -171,10 +235,14 @@ void shm_csv_header(shm_csv *csv, size_t n, const char *const *names) {
   shm_csv_end_row(csv);
 }
 
-void shm_csv_flush(shm_csv *csv) { fflush(csv->out); }
+void shm_csv_flush(shm_csv *csv) {
+  spill(csv);
+  fflush(csv->out);
+}
 
 shm_status shm_csv_close(shm_csv *csv, shm_error *err) {
   shm_status st = SHM_OK;
+  spill(csv);
   if (csv->to_stdout) {
     if (fflush(stdout) != 0 || ferror(stdout))
       st = shm_error_set(err, SHM_EIO, "standard output: write error");
@@ -188,8 +256,10 @@ shm_status shm_csv_close(shm_csv *csv, shm_error *err) {
 void shm_csv_abort(shm_csv *csv) {
   if (!csv)
     return;
-  if (csv->to_stdout)
+  if (csv->to_stdout) {
+    spill(csv);
     fflush(stdout);
+  }
   else
     shm_atomic_discard(&csv->af);
   free(csv);

@@ -9,29 +9,22 @@
 // 2^53 it would print the exact integer, not the shortest digits padded with
 // zeros). Comparing with the double literal 1e-6 picks the same side as the
 // shortest digits' decimal exponent: a double below it cannot print as 1e-6.
+// The text goes straight into the caller's buffer, without a terminating
+// zero: the CSV writer lays a row out in place (src/output/csv.c).
 #include <charconv>
 #include <cmath>
-#include <cstring>
 
-extern "C" int shm_dtoa_shortest(double v, char *buf, int len);
+// The longest text of a finite double: "-2.2250738585072014e-308" is 24
+// characters, the plain form at most "-0.0000012345678901234567" (25).
+extern "C" int shm_dtoa_shortest(double v, char *buf);
 
-// Copy [s, e) into buf[len] with a terminating zero.
-static int put(const char *s, const char *e, char *buf, int len) {
-  if (e - s >= len)
-    return -1;
-  std::memcpy(buf, s, (size_t)(e - s));
-  buf[e - s] = '\0';
-  return 0;
-}
-
-extern "C" int shm_dtoa_shortest(double v, char *buf, int len) {
-  char sci[40], out[48];
+extern "C" int shm_dtoa_shortest(double v, char *buf) {
   const double a = std::fabs(v);
   if (a == 0.0 || (a >= 1e-6 && a < 9007199254740992.0)) {
-    const std::to_chars_result r =
-        std::to_chars(sci, sci + sizeof sci, v, std::chars_format::fixed);
-    return r.ec == std::errc() ? put(sci, r.ptr, buf, len) : -1;
+    const std::to_chars_result r = std::to_chars(buf, buf + 32, v, std::chars_format::fixed);
+    return r.ec == std::errc() ? (int)(r.ptr - buf) : -1;
   }
+  char sci[40];
   const std::to_chars_result r =
       std::to_chars(sci, sci + sizeof sci, v, std::chars_format::scientific);
   if (r.ec != std::errc())
@@ -41,7 +34,7 @@ extern "C" int shm_dtoa_shortest(double v, char *buf, int len) {
   char digits[24];
   int n = 0, k = 0, exp10 = 0;
   if (*p == '-')
-    out[k++] = *p++;
+    buf[k++] = *p++;
   for (; p < end && *p != 'e'; p++)
     if (*p != '.' && n < (int)sizeof digits)
       digits[n++] = *p;
@@ -54,28 +47,28 @@ extern "C" int shm_dtoa_shortest(double v, char *buf, int len) {
     exp10 = -exp10;
   if (exp10 >= 15 && exp10 < 21) { // 2^53 <= |v| < 1e21: digits, then zeros
     for (int i = 0; i <= exp10; i++)
-      out[k++] = i < n ? digits[i] : '0';
+      buf[k++] = i < n ? digits[i] : '0';
     if (n > exp10 + 1) {
-      out[k++] = '.';
+      buf[k++] = '.';
       for (int i = exp10 + 1; i < n; i++)
-        out[k++] = digits[i];
+        buf[k++] = digits[i];
     }
-    return put(out, out + k, buf, len);
+    return k;
   }
   // exponent form, without the exponent's leading zero ("e-07" -> "e-7")
-  out[k++] = digits[0];
+  buf[k++] = digits[0];
   if (n > 1) {
-    out[k++] = '.';
+    buf[k++] = '.';
     for (int i = 1; i < n; i++)
-      out[k++] = digits[i];
+      buf[k++] = digits[i];
   }
-  out[k++] = 'e';
-  out[k++] = exp10 < 0 ? '-' : '+';
+  buf[k++] = 'e';
+  buf[k++] = exp10 < 0 ? '-' : '+';
   const int ae = exp10 < 0 ? -exp10 : exp10;
   if (ae >= 100)
-    out[k++] = (char)('0' + ae / 100);
+    buf[k++] = (char)('0' + ae / 100);
   if (ae >= 10)
-    out[k++] = (char)('0' + ae / 10 % 10);
-  out[k++] = (char)('0' + ae % 10);
-  return put(out, out + k, buf, len);
+    buf[k++] = (char)('0' + ae / 10 % 10);
+  buf[k++] = (char)('0' + ae % 10);
+  return k;
 }
