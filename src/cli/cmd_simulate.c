@@ -11,10 +11,21 @@ typedef struct {
   size_t nx, ny;
   size_t n, cap;
   double *rows; /* [cap * (1 + nx + ny)]: t, states, outputs */
+  shm_csv *csv; /* if set, samples go straight to it instead of rows */
 } history;
 
 static int keep_sample(double t, const double *x, const double *y, void *user) {
   history *h = user;
+  if (h->csv) {
+    shm_csv_num(h->csv, t);
+    for (size_t i = 0; i < h->nx; i++)
+      shm_csv_num(h->csv, x[i]);
+    for (size_t i = 0; i < h->ny; i++)
+      shm_csv_num(h->csv, y[i]);
+    shm_csv_end_row(h->csv);
+    h->n++;
+    return 0;
+  }
   const size_t w = 1 + h->nx + h->ny;
   if (h->n == h->cap) {
     const size_t cap = h->cap ? 2 * h->cap : 1024;
@@ -100,13 +111,9 @@ static int parse_plot_vars(const shm_model *m, const cli_args *args, size_t *col
   return CLI_OK;
 }
 
-static int write_csv(const cli_common *common, const shm_params *ps, const char *settings,
-                     const history *h) {
+/* The CSV up to its header row: provenance, units, column names. */
+static void write_csv_head(shm_csv *csv, const shm_params *ps, const char *settings) {
   const shm_model *m = ps->model;
-  shm_error err;
-  shm_csv *csv = shm_csv_open(common->out, &err);
-  if (!csv)
-    return cli_report(&err);
   shm_csv_provenance(csv, "simulate", ps, settings);
   char units[512] = "units: t s";
   for (size_t i = 0; i < m->n_states; i++)
@@ -122,6 +129,15 @@ static int write_csv(const cli_common *common, const shm_params *ps, const char 
   for (size_t i = 0; i < m->n_outputs; i++)
     shm_csv_str(csv, m->outputs[i].name);
   shm_csv_end_row(csv);
+}
+
+static int write_csv(const cli_common *common, const shm_params *ps, const char *settings,
+                     const history *h) {
+  shm_error err;
+  shm_csv *csv = shm_csv_open(common->out, &err);
+  if (!csv)
+    return cli_report(&err);
+  write_csv_head(csv, ps, settings);
   const size_t w = 1 + h->nx + h->ny;
   for (size_t r = 0; r < h->n; r++) {
     for (size_t j = 0; j < w; j++)
@@ -170,9 +186,23 @@ static int run_simulate(const cli_common *common, const cli_args *args) {
   snprintf(settings + strlen(settings), sizeof settings - strlen(settings),
            " t_end=%g dt=%g init=%s", t_end, dt, init_text);
 
-  history h = {m->n_states, m->n_outputs, 0, 0, NULL};
+  history h = {m->n_states, m->n_outputs, 0, 0, NULL, NULL};
   shm_error err;
   shm_error_clear(&err);
+  /* Into a file and without a figure, rows are written as they come: the
+   * samples are then never stored (storing them touched ~80 fresh pages, as
+   * costly here as formatting them; a failure still leaves no file, as the
+   * temporary one is discarded). Standard output gets nothing on a failure,
+   * and a figure needs the samples, so they are kept for those. */
+  const int stream = !common->plot && common->out && strcmp(common->out, "-") != 0;
+  if (stream) {
+    h.csv = shm_csv_open(common->out, &err);
+    if (!h.csv) {
+      shm_params_destroy(ps);
+      return cli_report(&err);
+    }
+    write_csv_head(h.csv, ps, settings);
+  }
   shm_ode_stats stats;
   const shm_status st =
       shm_simulate(m, ps->value, method, &opt, x0, t_end, dt, keep_sample, &h, &stats, &err);
@@ -181,7 +211,11 @@ static int run_simulate(const cli_common *common, const cli_args *args) {
   if (rc == CLI_OK && common->plot)
     rc = n_plot_vars ? plot_simulation_vars(common->plot, m, h.n, h.rows, n_plot_vars, plot_col)
                      : plot_simulation(common->plot, m, h.n, h.rows);
-  if (rc == CLI_OK)
+  if (stream && rc != CLI_OK)
+    shm_csv_abort(h.csv);
+  else if (stream)
+    rc = shm_csv_close(h.csv, &err) == SHM_OK ? CLI_OK : cli_report(&err);
+  else if (rc == CLI_OK)
     rc = write_csv(common, ps, settings, &h);
   free(h.rows);
   shm_params_destroy(ps);
