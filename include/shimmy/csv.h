@@ -52,7 +52,7 @@ shm_status shm_csv_close(shm_csv *csv, shm_error *err);
 /* Discard: remove the temporary file. Frees csv; NULL-safe. */
 void shm_csv_abort(shm_csv *csv);
 
-/* The shortest decimal that reads back as v (Google double-conversion);
+/* The shortest decimal that reads back as v (closest to v among those);
  * plain notation from 1e-6 to 1e21, exponent form (1.5e-7, 1e+21) outside;
  * buf needs 32 bytes. Non-finite values are written as "nan"/"inf"/"-inf"
  * but the analyses never emit them (they report the failure instead). */
