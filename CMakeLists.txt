@@ -20,6 +20,7 @@ pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunlinsoldense sunmatrixdense)
 find_package(OpenMP REQUIRED COMPONENTS C)
+find_package(Threads REQUIRED) # src/output/plot.c's lock
 
 set(SHIMMY_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wstrict-prototypes
     -Wno-sign-conversion)
@@ -84,20 +85,35 @@ if(SHIMMY_STATIC_DEPS)
     ${_shm_static_paths} ${SHIMMY_GFORTRAN_A} ${SHIMMY_QUADMATH_A} ${CMAKE_DL_LIBS}
     SUNDIALS::cvode_static SUNDIALS::nvecserial_static SUNDIALS::sunlinsoldense_static
     SUNDIALS::sunmatrixdense_static
-    OpenMP::OpenMP_C m -static-libstdc++ -static-libgcc)
+    Threads::Threads m -static-libstdc++ -static-libgcc)
 else()
   target_link_libraries(libshimmy PUBLIC
     PkgConfig::LAPACKE PkgConfig::INIH ${CMAKE_DL_LIBS}
     SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
-    OpenMP::OpenMP_C m)
+    Threads::Threads m)
 endif()
 
-# The command-line tool: a thin client of the public API.
+# The command-line tool: a thin client of the public API. Its sweeps run in
+# parallel with OpenMP (the library itself has no threads). With GCC,
+# SHIMMY_LAZY_OPENMP (default ON) compiles the pragmas but does not link
+# libgomp: src/cli/omp_lazy.c opens it at the first parallel loop, so the
+# commands without one do not pay its loading (~0.4 ms and ~10 page faults
+# a process, measured). OFF, or another compiler: linked as usual.
 file(GLOB SHIMMY_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.c src/cli/report/*.c)
+option(SHIMMY_LAZY_OPENMP "Load libgomp at the first parallel loop (GCC)" ON)
+if(NOT SHIMMY_LAZY_OPENMP OR NOT CMAKE_C_COMPILER_ID STREQUAL "GNU")
+  list(FILTER SHIMMY_CLI_SOURCES EXCLUDE REGEX "/src/cli/omp_lazy\\.c$")
+endif()
 add_executable(shimmy ${SHIMMY_CLI_SOURCES})
 target_compile_options(shimmy PRIVATE ${SHIMMY_WARNINGS})
 target_compile_definitions(shimmy PRIVATE SHIMMY_VERSION="${PROJECT_VERSION}")
 target_link_libraries(shimmy PRIVATE libshimmy)
+if(SHIMMY_LAZY_OPENMP AND CMAKE_C_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(shimmy PRIVATE ${OpenMP_C_FLAGS})
+  target_link_libraries(shimmy PRIVATE ${CMAKE_DL_LIBS})
+else()
+  target_link_libraries(shimmy PRIVATE OpenMP::OpenMP_C)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

@@ -5,7 +5,7 @@ foreach(src ${SHIMMY_UNIT_TESTS})
   add_executable(${name} ${src})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
   target_compile_options(${name} PRIVATE ${SHIMMY_WARNINGS})
-  target_link_libraries(${name} PRIVATE libshimmy)
+  target_link_libraries(${name} PRIVATE libshimmy OpenMP::OpenMP_C) # test_ode's threads
   add_test(NAME ${name} COMMAND ${name})
 endforeach()
 
