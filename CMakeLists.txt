@@ -108,6 +108,16 @@ add_executable(shimmy ${SHIMMY_CLI_SOURCES})
 target_compile_options(shimmy PRIVATE ${SHIMMY_WARNINGS})
 target_compile_definitions(shimmy PRIVATE SHIMMY_VERSION="${PROJECT_VERSION}")
 target_link_libraries(shimmy PRIVATE libshimmy)
+# SHIMMY_NO_PIE (default ON): a position-dependent executable. A PIE has its
+# ~1200 pointers in tables (models, parameters, commands, options...) patched
+# by the loader at each start, in pages that become private copies: 5 page
+# faults and ~0.15 ms of the 2.6 ms that `shimmy models` takes here. The
+# cost: the executable itself (not the libraries) always loads at the same
+# address. OFF: the toolchain's default (PIE).
+option(SHIMMY_NO_PIE "Link the tool as a position-dependent executable" ON)
+if(SHIMMY_NO_PIE)
+  target_link_options(shimmy PRIVATE -no-pie)
+endif()
 if(SHIMMY_LAZY_OPENMP AND CMAKE_C_COMPILER_ID STREQUAL "GNU")
   target_compile_options(shimmy PRIVATE ${OpenMP_C_FLAGS})
   target_link_libraries(shimmy PRIVATE ${CMAKE_DL_LIBS})
