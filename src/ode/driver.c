@@ -522,6 +522,50 @@ static void bracket_changes(shm_ode *o, double t0, double te) {
   }
 }
 
+/* The root of component k in the bracket [ta, tb] (values ga, gb) of a step
+ * from t0 whose switching series is a[0..N]: Newton on the polynomial
+ * (kept in the bracket, to a quarter of the tolerance), then the state
+ * itself at its two sides, tol apart; if either is on the wrong side (the
+ * polynomial and g of the state differ by the truncation error), Illinois
+ * on the state from there (locate_root). Same contract as locate_root, at
+ * two or three evaluations of the system's switching functions instead of
+ * seven or so. */
+static void series_root(shm_ode *o, size_t k, const double *a, size_t N, double t0, double ta,
+                        double ga, double tb, double gb, double *tl, double *tr) {
+  const double tol = event_tol(o, tb);
+  double sl = ta - t0, sr = tb - t0, s = 0.5 * (sl + sr);
+  for (int it = 0; it < 30; it++) {
+    double d;
+    const double v = poly_at(a, N, s, &d);
+    if (v == 0.0)
+      break;
+    if ((v > 0) == (gb > 0))
+      sr = s;
+    else
+      sl = s;
+    double sn = s - v / d;
+    if (!(sn > sl && sn < sr)) /* Newton left the bracket: bisect */
+      sn = 0.5 * (sl + sr);
+    const double step = fabs(sn - s);
+    s = sn;
+    if (step <= 0.25 * tol || sr - sl <= 0.25 * tol)
+      break;
+  }
+  const double r = fmin(tb, fmax(ta + tol, t0 + s + 0.5 * tol)), l = r - tol;
+  const double gr = r >= tb ? gb : eval_at(o, KIND_SWITCH, k, r);
+  if (gr != 0.0 && (gr > 0) != (gb > 0)) { /* the root is later */
+    locate_root(o, KIND_SWITCH, k, r, gr, tb, gb, tl, tr);
+    return;
+  }
+  const double gl = eval_at(o, KIND_SWITCH, k, l);
+  if (gl == 0.0 || (gl > 0) != (ga > 0)) { /* the root is earlier */
+    locate_root(o, KIND_SWITCH, k, ta, ga, l, gl, tl, tr);
+    return;
+  }
+  *tl = l;
+  *tr = r;
+}
+
 /* The earliest switching root in the trial step [t0, te]: the index of its
  * surface and its bracket, or -1 if no surface was crossed. Records every
  * crossed surface (with its root time) in sw_idx / sw_t, sorted by time. */
@@ -530,6 +574,9 @@ static long first_switch(shm_ode *o, double t0, double te, double *tl_min, doubl
   long best = -1;
   o->n_sw = 0;
   bracket_changes(o, t0, te);
+  size_t N = 0;
+  const double *gc =
+      o->method->switching_series ? o->method->switching_series(o->ws, &N) : NULL;
   /* the bracket that ends first holds a root no later than any other's;
    * roots of brackets starting past the earliest root are not needed */
   size_t first = s->n;
@@ -542,8 +589,12 @@ static long first_switch(shm_ode *o, double t0, double te, double *tl_min, doubl
         (best >= 0 && s->br_ta[k] > *tr_min + event_tol(o, *tr_min)))
       continue;
     double tl, tr;
-    locate_root(o, KIND_SWITCH, k, s->br_ta[k], s->br_ga[k], s->br_tb[k], s->br_gb[k], &tl,
-                &tr);
+    if (gc)
+      series_root(o, k, gc + k * (N + 1), N, t0, s->br_ta[k], s->br_ga[k], s->br_tb[k],
+                  s->br_gb[k], &tl, &tr);
+    else
+      locate_root(o, KIND_SWITCH, k, s->br_ta[k], s->br_ga[k], s->br_tb[k], s->br_gb[k], &tl,
+                  &tr);
     size_t i = o->n_sw++;
     for (; i > 0 && o->sw_t[i - 1] > tr; i--) {
       o->sw_t[i] = o->sw_t[i - 1];
