@@ -35,6 +35,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "ode/method.h"
 #include "shimmy/taylor.h"
@@ -127,6 +128,33 @@ static double scaled(const tay_ws *w, size_t k) {
   return m;
 }
 
+/* The step (the header's rule) for two scaled sizes of the last terms. */
+static double step_for(double c1, double c2, size_t N) {
+  const double l1 = c1 > 0 ? -log(c1) / (double)(N - 1) : HUGE_VAL;
+  const double l2 = c2 > 0 ? -log(c2) / (double)N : HUGE_VAL;
+  return SHM_TAY_SAFE * exp(fmin(l1, l2)); /* one exp: cheaper than two pow */
+}
+
+/* The longest step h_x over which the switching functions' series (whose
+ * crossings the driver looks for on them) converge as the state's do: the
+ * same rule with the weight atol + rtol |g'| h_x of each function's change
+ * over the step. Functions that differ by a constant (alpha -+ limit) are
+ * done once. Where the state is linear (outside both tyre limits) its
+ * series converge far beyond alpha's, which would otherwise go unchecked. */
+static double switching_step(const tay_ws *w, double h_x) {
+  const size_t N = w->order, L = N + 1;
+  double h = h_x;
+  for (size_t k = 0; k < w->sys->n_switch; k++) {
+    const double *a = w->gc + k * L;
+    if (k > 0 && memcmp(a + 1, a + 1 - L, N * sizeof *a) == 0)
+      continue;
+    const double wk = w->atol + w->rtol * fabs(a[1]) * h_x;
+    if (a[N] != 0.0 || a[N - 1] != 0.0)
+      h = fmin(h, step_for(fabs(a[N - 1]) / wk, fabs(a[N]) / wk, N));
+  }
+  return h;
+}
+
 /* The series of the last step at s = t - t_prev, into x: Horner on each
  * component's contiguous coefficients (interpolation is most of this
  * method's work: output samples, surface checks and roots). */
@@ -172,11 +200,10 @@ static shm_status tay_step(void *ws, double t_limit, char *msg, size_t len) {
     snprintf(msg, len, "non-finite Taylor coefficient at t = %.17g", w->t);
     return SHM_ENONFINITE;
   }
-  /* min(c1^(-1/(N-1)), c2^(-1/N)) from one exp (cheaper than two pow) */
-  const double l1 = c1 > 0 ? -log(c1) / (double)(N - 1) : HUGE_VAL;
-  const double l2 = c2 > 0 ? -log(c2) / (double)N : HUGE_VAL;
-  double h = exp(fmin(l1, l2));
-  h = isfinite(h) ? SHM_TAY_SAFE * h : fmin(t_limit - w->t, fmax(1.0, fabs(w->t)));
+  double h = step_for(c1, c2, N);
+  if (w->gc && isfinite(h))
+    h = switching_step(w, h);
+  h = isfinite(h) ? h : fmin(t_limit - w->t, fmax(1.0, fabs(w->t)));
   if (w->h_init > 0 && w->t_prev == w->t && w->steps == 0)
     h = fmin(h, w->h_init);
   h = fmin(h, w->h_max);
