@@ -257,8 +257,13 @@ int cli_ode_settings(const cli_args *args, const shm_model *model, const char *n
                      const shm_ode_method **method, shm_ode_options *opt, char *settings,
                      size_t settings_len) {
   shm_ode_options_default(opt);
+  /* The default: the Taylor series where the model gives its coefficients
+   * and the integrations are of its own equations (faster and more
+   * accurate at the same tolerance, docs/benchmarks.md), else dopri5. */
   const char *name = cli_get(args, "method");
-  *method = shm_ode_method_find(name ? name : "dopri5");
+  if (!name)
+    name = model->taylor && !no_series ? "taylor" : "dopri5";
+  *method = shm_ode_method_find(name);
   if (!*method) {
     fprintf(stderr, "shimmy: --method %s: unknown integrator (known:", name);
     for (size_t i = 0; i < shm_ode_method_count(); i++)

@@ -92,8 +92,9 @@ void cli_apply_threads(const cli_common *common);
  * --atol. The option entries, and their parsing into method + options. */
 #define CLI_ODE_OPTIONS                                                                   \
   {"method", 1, "NAME",                                                                   \
-   "integrator: dopri5 (default), dop853, taylor (Taylor series; models with Taylor "     \
-   "coefficients: somieski), cvode (BDF), cvode-adams", 0},                               \
+   "integrator: taylor (Taylor series; the default for models with Taylor coefficients: " \
+   "somieski), dopri5 (the default for the others), dop853, cvode (BDF), cvode-adams",    \
+   0},                                                                                    \
       {"rtol", 1, "TOL", "relative tolerance (default 1e-8)", 0},                          \
       {"atol", 1, "TOL", "absolute tolerance (default 1e-10, state units)", 0}
 /* `what` names the integrations for the error when --method taylor cannot

@@ -346,9 +346,10 @@ static int parse_job(const shm_params *ps, const cli_args *args, lc_job *job, ch
     rc = cli_ode_settings(args, m, NULL, &job->method, &job->oo, settings, len);
   shm_orbit_options_default(&job->oo_shoot);
   /* Shooting integrates the variational equations too, which have no Taylor
-   * series: --method taylor settles the cycles, dop853 polishes them. */
+   * series: with taylor (the default on somieski) the cycles settle by it and
+   * are polished by dopri5. */
   job->oo_shoot.method =
-      shm_ode_method_needs_series(job->method) ? shm_ode_method_find("dop853") : job->method;
+      shm_ode_method_needs_series(job->method) ? shm_ode_method_find("dopri5") : job->method;
   job->oo_shoot.ode = job->oo;
   job->oo_shoot.phase = SHM_PHASE_SECTION;
   job->oo_shoot.phase_state = job->so.section_state;

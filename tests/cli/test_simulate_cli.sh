@@ -6,7 +6,7 @@
 expect_status 0 "simulate default" -- "$SHIMMY" simulate --init psi=0.01 --out "$TMP/a.csv" --plot "$TMP/a.svg"
 expect_contains "$TMP/a.csv" "t,psi,psi_dot,y1,alpha,Fy,Mz" "simulate header"
 expect_contains "$TMP/a.csv" "# units: t s, psi rad, psi_dot rad/s, y1 m, alpha rad, Fy N, Mz N m" "units line"
-expect_contains "$TMP/a.csv" "# settings: method=dopri5 rtol=1e-08 atol=1e-10 t_end=4 dt=0.001" "solver settings"
+expect_contains "$TMP/a.csv" "# settings: method=taylor rtol=1e-08 atol=1e-10 t_end=4 dt=0.001" "solver settings (taylor: the default for somieski)"
 python3 - "$TMP/a.csv" <<'PY' && ok || bad "4001 samples at 1 ms from (0.01, 0, 0)"
 import sys
 rows = [l.strip().split(",") for l in open(sys.argv[1]) if not l.startswith("#")][1:]
@@ -46,7 +46,7 @@ assert 0.3 < u1 < 0.6 and abs(u1 - u2) < 2e-3 * u1, (u1, u2)
 PY
 
 # Numerical failure: reported with its reason and time, exit 1, no file.
-expect_status 1 "integrator gives up" -- "$SHIMMY" simulate --init psi=0.01 --max-steps 5 --out "$TMP/f.csv"
+expect_status 1 "integrator gives up" -- "$SHIMMY" simulate --init psi=0.01 --dt 0.5 --max-steps 5 --out "$TMP/f.csv"
 expect_contains "$TMP/stderr" "steps taken without reaching" "failure reason"
 expect_contains "$TMP/stderr" "at t = " "failure time"
 expect_no_file "$TMP/f.csv" "integrator gives up"
