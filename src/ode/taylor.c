@@ -252,7 +252,7 @@ static void tay_stats(const void *ws, shm_ode_stats *st) {
 
 const shm_ode_method shm_ode_taylor = {
     .name = "taylor",
-    .description = "Taylor series of order ~ -ln(rtol)/2 + 8 from the model's Taylor "
+    .description = "Taylor series of order ceil(-ln(rtol)/2) + 7 from the model's Taylor "
                    "coefficients (automatic differentiation), the series as dense output, "
                    "steps cut at switching surfaces without retakes; models that give "
                    "Taylor coefficients (somieski)",
