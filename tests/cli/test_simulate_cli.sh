@@ -24,10 +24,12 @@ for r in rows[::97]:
 PY
 [ -s "$TMP/a.svg" ] && ok || bad "simulate figure"
 
-# The two integrators agree on the final state at tight tolerances.
-expect_status 0 "dopri5 tight" -- "$SHIMMY" simulate --init psi=0.01 --t-end 0.5 --dt 0.5 --rtol 1e-11 --atol 1e-13 --out "$TMP/d.csv"
+# The integrators agree on the final state at tight tolerances.
+expect_status 0 "dopri5 tight" -- "$SHIMMY" simulate --init psi=0.01 --t-end 0.5 --dt 0.5 --rtol 1e-11 --atol 1e-13 --method dopri5 --out "$TMP/d.csv"
 expect_status 0 "cvode tight" -- "$SHIMMY" simulate --init psi=0.01 --t-end 0.5 --dt 0.5 --rtol 1e-11 --atol 1e-13 --method cvode --out "$TMP/c.csv"
 compare "$TMP/c.csv" "$TMP/d.csv" 2e-5 "cvode and dopri5 final states"
+expect_status 0 "taylor tight" -- "$SHIMMY" simulate --init psi=0.01 --t-end 0.5 --dt 0.5 --rtol 1e-11 --atol 1e-13 --method taylor --out "$TMP/t.csv"
+compare "$TMP/t.csv" "$TMP/d.csv" 1e-8 "taylor and dopri5 final states"
 
 # k = -100 decays (Fig. 7); k = -10 reaches the same cycle from inside
 # (psi0 = 0.01, Fig. 8) and from outside (psi0 = 1 rad, Fig. 9).
@@ -59,6 +61,9 @@ expect_error "expected STATE=VALUE" "no =" -- "$SHIMMY" simulate --init psi
 expect_error "t-end" "negative end time" -- "$SHIMMY" simulate --t-end -1
 expect_error "dt" "zero dt" -- "$SHIMMY" simulate --dt 0
 expect_error "unknown integrator" "unknown method" -- "$SHIMMY" simulate --method euler
+expect_error "gives no Taylor coefficients" "taylor on a model without them" -- "$SHIMMY" simulate --model gear5d --method taylor --out "$TMP/x.csv"
+expect_no_file "$TMP/x.csv" "taylor on a model without them"
+expect_error "not for the variational equations" "taylor for continuation" -- "$SHIMMY" continue --param V=5:100 --method taylor
 expect_error "rtol" "bad rtol" -- "$SHIMMY" simulate --rtol 2
 expect_error "expected a number" "rtol not a number" -- "$SHIMMY" simulate --rtol x
 expect_error "given twice" "option twice" -- "$SHIMMY" simulate --dt 0.1 --dt 0.2
