@@ -124,17 +124,27 @@ static void check_state(const double *p, const double *x, unsigned mode, const c
   CHECK(st.switches == 0);
   for (int i = 0; i < 3; i++)
     CHECK_CLOSE(xs[i], xe[i], 1e-11, 1e-13);
-  /* the switching functions' series (the same c with gc) summed at h:
-   * the switching functions of the summed state */
-  double c2[(order + 1) * 3], gc[6 * (order + 1)], g[6];
+  /* the switching functions' series (the same c with gc) summed at h: the
+   * functions of the same zeros, y1 -+ sigma tan(limit), then the friction
+   * functions themselves, at the summed state; the same signs as the
+   * switching functions */
+  double c2[(order + 1) * 3], gc[6 * (order + 1)], g[6], want[6];
   CHECK(m->taylor(0, x, p, mode, order, c2, gc) == 0);
   CHECK(memcmp(c, c2, sizeof c) == 0);
   m->switching(h, xs, p, mode, g);
+  const double sg = p[SHM_SOM_SIGMA];
+  want[0] = xs[2] - sg * tan(p[SHM_SOM_DELTA]);
+  want[1] = xs[2] + sg * tan(p[SHM_SOM_DELTA]);
+  want[2] = xs[2] - sg * tan(p[SHM_SOM_ALPHA_G]);
+  want[3] = xs[2] + sg * tan(p[SHM_SOM_ALPHA_G]);
+  want[4] = g[4];
+  want[5] = g[5];
   for (int k = 0; k < 6; k++) {
     double acc = gc[k * (order + 1) + order];
     for (size_t j = order; j-- > 0;)
       acc = acc * h + gc[k * (order + 1) + j];
-    CHECK_CLOSE(acc, g[k], 1e-11, 1e-9);
+    CHECK_CLOSE(acc, want[k], 1e-11, 1e-12);
+    CHECK((acc > 0) == (g[k] > 0));
   }
   if (check_failed)
     fprintf(stderr, "  (state %s)\n", what);

@@ -179,9 +179,11 @@ typedef struct shm_model {
    * "taylor" integrator. NULL:
    * the model does not give them. */
   shm_taylor_fn taylor;
-  /* 1 if taylor also gives, when gc is not NULL, the series of the
-   * switching functions along the solution, gc[k (order + 1) + j] (the
-   * integrator then finds crossings on these polynomials); 0: it ignores gc. */
+  /* 1 if taylor also gives, when gc is not NULL, the series along the
+   * solution of the switching functions, or of functions with the same
+   * signs and zeros (e.g. y1 - sigma tan(delta) for atan(y1/sigma) - delta),
+   * gc[k (order + 1) + j]: the integrator finds crossings on these
+   * polynomials and confirms them on `switching`; 0: it ignores gc. */
   int taylor_switching;
 } shm_model;
 

@@ -62,8 +62,9 @@ typedef struct {
    * `order`, c[k n + i] = x_i^(k)(t) / k! (c[0..n-1] = x), with each side of
    * a switching surface continued analytically past it (taylor.h). Return
    * as rhs. Required by the "taylor" method, unused by the others. */
-  /* gc: NULL, or (if taylor_switching is set) the series of the switching
-   * functions along the solution, gc[k (order + 1) + j]. */
+  /* gc: NULL, or (if taylor_switching is set) the series along the
+   * solution of the switching functions, or of functions with the same
+   * signs and zeros, gc[k (order + 1) + j]. */
   int (*taylor)(double t, const double *x, size_t order, double *c, double *gc, void *user);
   /* 1 if taylor fills gc: the taylor method then finds the crossings of a
    * step on these polynomials (none missed between samples); else it checks

@@ -154,11 +154,13 @@ static int inside(double alpha, double alpha1, double limit) {
  * M = c P + (k + kappa/V) W + T + M5 (M5 constant in a slip mode),
  * P[k+1] = W[k]/(k+1), W[k+1] = M[k]/(Iz (k+1)),
  * Y[k+1] = (V P[k] + (e - a) W[k] - (V/sigma) Y[k])/(k+1); in STICK psi and
- * psi_dot are constant. The switching functions' series (gc, model.h):
- * alpha -+ delta, alpha -+ alpha_g; friction: the constant 1 without it,
- * psi_dot while slipping, c psi + T -+ Md in STICK. Cost: 4 products of
- * series per order inside both limits, one (alpha) outside both, where the
- * dynamics are linear (none without gc). */
+ * psi_dot are constant. The switching functions' series (gc, model.h), in
+ * functions of the same signs and zeros: y1 -+ sigma tan(delta),
+ * y1 -+ sigma tan(alpha_g) (alpha = atan(y1/sigma) is increasing; y1's
+ * series needs no atan and converges wherever the state's does); friction:
+ * the constant 1 without it, psi_dot while slipping, c psi + T -+ Md in
+ * STICK. Cost: 4 products of series per order inside both limits, none
+ * outside both, where the dynamics are linear. */
 static int somieski_taylor(double t, const double *x, const double *p, unsigned mode,
                            size_t order, double *c, double *gc) {
   (void)t;
@@ -184,7 +186,7 @@ static int somieski_taylor(double t, const double *x, const double *p, unsigned 
   const int lin_fy = inside(al[0], alpha1, p[SHM_SOM_DELTA]);
   const int sin_mz = inside(al[0], alpha1, ag);
   const int need_T = !stick || (gc && Md != 0.0);
-  const int need_alpha = gc || (need_T && (lin_fy || sin_mz));
+  const int need_alpha = need_T && (lin_fy || sin_mz);
   const double kfy = Fz * e * p[SHM_SOM_CFA], kmz = Fz * p[SHM_SOM_CMA] * ag / M_PI;
   const double th0 = M_PI * al[0] / ag, pi_ag = M_PI / ag;
   sn[0] = sin_mz ? sin(th0) : 0.0;
@@ -224,10 +226,11 @@ static int somieski_taylor(double t, const double *x, const double *p, unsigned 
   if (!gc)
     return 0;
   const size_t L = order + 1;
-  const double lim[4] = {p[SHM_SOM_DELTA], -p[SHM_SOM_DELTA], ag, -ag};
+  const double ytd = sigma * tan(p[SHM_SOM_DELTA]), ytg = sigma * tan(ag);
+  const double ylim[4] = {ytd, -ytd, ytg, -ytg};
   for (size_t i = 0; i < 4; i++)
     for (size_t k = 0; k <= order; k++)
-      gc[i * L + k] = k == 0 ? al[0] - lim[i] : al[k];
+      gc[i * L + k] = c[N * k + Y] - (k == 0 ? ylim[i] : 0.0);
   double *g4 = gc + SW_FRICTION * L, *g5 = gc + SW_FRICTION_NEG * L;
   for (size_t k = 0; k <= order; k++) {
     const double c0 = k == 0 ? 1.0 : 0.0;
