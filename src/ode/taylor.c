@@ -16,11 +16,15 @@
  * coefficients, h = SAFE min(C_{N-1}^(-1/(N-1)), C_N^(-1/N)): the last terms
  * of the series are at most the tolerance, and the neglected tail, falling
  * geometrically at the ratio h / (radius of convergence), below it. Two
- * terms, because one may vanish (odd or even solutions).
+ * terms, because one may vanish (odd or even solutions). The switching
+ * functions' series are held to the same rule (switching_step), so that the
+ * driver never searches a polynomial that has stopped converging.
  * Order: N = ceil(-ln(tol) / 2) + SHM_TAY_ORDER_EXTRA with tol = min(rtol,
  * 1e-2) (Jorba & Zou's optimum for the cost O(N^2) per step, plus a margin:
  * steps here end at switching surfaces anyway, so longer ones pay), clamped to
- * [SHM_TAY_ORDER_MIN, SHM_TAY_MAX_ORDER]; shm_ode_options.order overrides.
+ * [SHM_TAY_ORDER_MIN, SHM_TAYLOR_MAX_ORDER]; shm_ode_options.order overrides
+ * (17 at rtol 1e-8; on the benchmark of docs/benchmarks.md the cost is flat
+ * from 14 to 20).
  * Special cases: a step that would end within 1% of t_limit lands on it
  * exactly; a callback status > 0 is retried up to SHM_TAY_MAX_RETRY times
  * (the step does not depend on h, so there is nothing to shrink), then fails;
@@ -42,7 +46,7 @@
 
 #define SHM_TAY_SAFE 0.9        /* safety factor on the step */
 #define SHM_TAY_ORDER_MIN 4     /* lowest order chosen from the tolerances */
-#define SHM_TAY_ORDER_EXTRA 7   /* orders above Jorba & Zou's -ln(tol)/2 + 1 */
+#define SHM_TAY_ORDER_EXTRA 7   /* added to ceil(-ln(tol)/2) (Jorba & Zou: 1) */
 #define SHM_TAY_MAX_RETRY 8     /* retries of a recoverable callback failure */
 #define SHM_TAY_SURFACE_SAMPLES 3 /* interior points checked for a surface (method.h) */
 
