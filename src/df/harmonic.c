@@ -37,6 +37,10 @@ void shm_hb_options_default(shm_hb_options *opt) {
                               weight theta, halved down to 1/64); without a
                               settled fixed point the amplitude has no pair */
 #define INPUT_ITER_TOL 1e-13
+/* The same for the scan of re(A) for sign changes, which needs only the sign
+ * (the bisection and the cycles use INPUT_ITER_TOL): 7 iterations a point on
+ * average instead of 17 for landing's several inputs. */
+#define SCAN_ITER_TOL 1e-8
 
 #define HB_MAX_NONLIN 64
 
@@ -209,9 +213,10 @@ static double input_amp(const hb_setup *s, size_t g, const double *v_re, const d
   return hypot(a, b);
 }
 
-/* The pair at reference amplitude A; amplitudes of the inputs into amp[]. */
-static shm_status pair_at(const hb_setup *s, double A, int want_vec, double *re, double *om,
-                          double *v_re, double *v_im, double *amp, shm_error *err) {
+/* The pair at reference amplitude A, the inputs' amplitudes settled to the
+ * relative tolerance tol; those amplitudes into amp[]. */
+static shm_status pair_at(const hb_setup *s, double A, double tol, int want_vec, double *re,
+                          double *om, double *v_re, double *v_im, double *amp, shm_error *err) {
   const size_t n = s->n;
   double a[SHM_HB_MAX_INPUTS], gain[HB_MAX_NONLIN], J[SHM_HB_MAX_STATES * SHM_HB_MAX_STATES];
   double wre[SHM_HB_MAX_STATES], wim[SHM_HB_MAX_STATES];
@@ -270,7 +275,7 @@ static shm_status pair_at(const hb_setup *s, double A, int want_vec, double *re,
         v_re[i] = wre[i] / a0;
         v_im[i] = wim[i] / a0;
       }
-    if (s->n_inputs == 1 || ((it > 0 || !without_others) && change <= INPUT_ITER_TOL))
+    if (s->n_inputs == 1 || ((it > 0 || !without_others) && change <= tol))
       break;
     if (it + 1 == INPUT_ITER_MAX) { /* no self-consistent amplitudes: no pair here */
       *re = *om = NAN;
@@ -295,7 +300,7 @@ shm_status shm_hb_pair(const shm_model *model, const double *p, const shm_hb_opt
   if (st != SHM_OK)
     return st;
   double v_re[SHM_HB_MAX_STATES], v_im[SHM_HB_MAX_STATES];
-  st = pair_at(&s, A, state_ratio != NULL, re, omega, v_re, v_im, NULL, err);
+  st = pair_at(&s, A, INPUT_ITER_TOL, state_ratio != NULL, re, omega, v_re, v_im, NULL, err);
   if (st == SHM_OK && state_ratio)
     for (size_t i = 0; i < s.n; i++)
       state_ratio[i] = isnan(*re) ? NAN : hypot(v_re[i], v_im[i]);
@@ -338,13 +343,13 @@ shm_status shm_hb_solve(const shm_model *model, const double *p, const shm_hb_op
   }
   const double g_lo = a_min > 0.0 ? a_min : 1e-6 * a_max, g_ratio = a_max / g_lo;
   double A_prev = geometric ? g_lo : a_min, g_prev, om;
-  st = pair_at(&s, A_prev, 0, &g_prev, &om, NULL, NULL, NULL, err);
+  st = pair_at(&s, A_prev, SCAN_ITER_TOL, 0, &g_prev, &om, NULL, NULL, NULL, err);
   for (size_t i = 1; st == SHM_OK && i < ns; i++) {
     const double A = i + 1 == ns ? a_max
                      : geometric ? g_lo * pow(g_ratio, (double)i / (double)(ns - 1))
                                  : a_min + (a_max - a_min) * (double)i / (double)(ns - 1);
     double g;
-    st = pair_at(&s, A, 0, &g, &om, NULL, NULL, NULL, err);
+    st = pair_at(&s, A, SCAN_ITER_TOL, 0, &g, &om, NULL, NULL, NULL, err);
     if (st != SHM_OK)
       break;
     if (isfinite(g) && isfinite(g_prev) && (g > 0.0) != (g_prev > 0.0)) {
@@ -353,7 +358,7 @@ shm_status shm_hb_solve(const shm_model *model, const double *p, const shm_hb_op
       for (size_t it = 0; it < opt->max_iter && hi - lo > opt->a_rtol * hi; it++) {
         const double mid = 0.5 * (lo + hi);
         double gm, om_m;
-        st = pair_at(&s, mid, 0, &gm, &om_m, NULL, NULL, NULL, err);
+        st = pair_at(&s, mid, INPUT_ITER_TOL, 0, &gm, &om_m, NULL, NULL, NULL, err);
         if (st != SHM_OK)
           break;
         if (isnan(gm)) {
@@ -383,7 +388,8 @@ shm_status shm_hb_solve(const shm_model *model, const double *p, const shm_hb_op
       c->n_states = s.n;
       c->n_inputs = s.n_inputs;
       double re, v_re[SHM_HB_MAX_STATES], v_im[SHM_HB_MAX_STATES];
-      st = pair_at(&s, c->amplitude, 1, &re, &c->omega, v_re, v_im, c->input_amp, err);
+      st = pair_at(&s, c->amplitude, INPUT_ITER_TOL, 1, &re, &c->omega, v_re, v_im,
+                   c->input_amp, err);
       if (st != SHM_OK)
         break;
       /* z = v / (grad u_0 . v): the reference input at phase 0 */
