@@ -97,9 +97,9 @@ void cli_apply_threads(const cli_common *common);
    0},                                                                                    \
       {"rtol", 1, "TOL", "relative tolerance (default 1e-8)", 0},                          \
       {"atol", 1, "TOL", "absolute tolerance (default 1e-10, state units)", 0}
-/* `what` names the integrations for the error when --method taylor cannot
- * serve them: NULL if it can (the model's own equations), else e.g. "the
- * variational equations of continuation". */
+/* `no_series` names the integrations for the error when --method taylor
+ * cannot serve them: NULL if it can (the model's own equations), else e.g.
+ * "the variational equations of cycle continuation". */
 int cli_ode_settings(const cli_args *args, const shm_model *model, const char *no_series,
                      const shm_ode_method **method, shm_ode_options *opt, char *settings,
                      size_t settings_len);

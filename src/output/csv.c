@@ -26,7 +26,7 @@ struct shm_csv {
   char buf[CSV_BUF];
 };
 
-/* Implemented in dtoa.cc (std::to_chars, shortest round-trip): the text of a
+/* Implemented in dtoa.cc (Schubfach, shortest round-trip): the text of a
  * finite v into buf[32], without a terminating zero; its length, or -1. */
 int shm_dtoa_shortest(double v, char *buf);
 
