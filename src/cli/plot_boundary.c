@@ -6,14 +6,36 @@
 #include <string.h>
 
 #include "boundary_cli.h"
+#include "plots.h"
 #include "shimmy/plot.h"
 
 /* Distance between ticks and their length, in box-scaled units. */
 #define TICK_SPACING 0.025
 #define TICK_LENGTH 0.018
 
-static void axis_label(const shm_model *m, size_t i, char *buf, size_t len) {
-  snprintf(buf, len, "%s [%s]", m->params[i].name, m->params[i].unit);
+/* A one-panel figure whose axes are the box (SI: x_lo, x_hi, y_lo, y_hi),
+ * in display units; NULL if it cannot be created (printed). */
+static shm_plot *open_box(const char *path, const shm_model *m, size_t xp, size_t yp,
+                          const double *box, const char *title) {
+  shm_error err;
+  shm_plot *p = shm_plot_create(path, 1, 1, &err);
+  if (!p) {
+    cli_error(CLI_FAIL, "--plot %s: %s", path, err.msg);
+    return NULL;
+  }
+  char xl[96], yl[96];
+  plot_param_label(m, xp, xl, sizeof xl);
+  plot_param_label(m, yp, yl, sizeof yl);
+  shm_plot_axes ax = SHM_PLOT_AXES_AUTO;
+  ax.title = title;
+  ax.xlabel = xl;
+  ax.ylabel = yl;
+  ax.xmin = shm_param_to_display(m, xp, box[0]);
+  ax.xmax = shm_param_to_display(m, xp, box[1]);
+  ax.ymin = shm_param_to_display(m, yp, box[2]);
+  ax.ymax = shm_param_to_display(m, yp, box[3]);
+  shm_plot_panel(p, &ax);
+  return p;
 }
 
 static int finish(shm_plot *p, const char *path) {
@@ -60,22 +82,9 @@ static int add_ticks(shm_plot *p, const shm_model *m, size_t xp, size_t yp, cons
 int cli_plot_boundary(const char *path, const shm_model *m, size_t xp, size_t yp,
                       const double *box, size_t n_fam, const cli_boundary_family *fam,
                       const char *title) {
-  shm_error err;
-  shm_plot *p = shm_plot_create(path, 1, 1, &err);
+  shm_plot *p = open_box(path, m, xp, yp, box, title);
   if (!p)
-    return cli_error(CLI_FAIL, "--plot %s: %s", path, err.msg);
-  char xl[96], yl[96];
-  axis_label(m, xp, xl, sizeof xl);
-  axis_label(m, yp, yl, sizeof yl);
-  shm_plot_axes ax = SHM_PLOT_AXES_AUTO;
-  ax.title = title;
-  ax.xlabel = xl;
-  ax.ylabel = yl;
-  ax.xmin = shm_param_to_display(m, xp, box[0]);
-  ax.xmax = shm_param_to_display(m, xp, box[1]);
-  ax.ymin = shm_param_to_display(m, yp, box[2]);
-  ax.ymax = shm_param_to_display(m, yp, box[3]);
-  shm_plot_panel(p, &ax);
+    return CLI_FAIL;
   int rc = CLI_OK;
   for (size_t f = 0; f < n_fam && rc == CLI_OK; f++) {
     const shm_boundary_result *res = fam[f].res;
@@ -134,22 +143,9 @@ int cli_plot_boundary(const char *path, const shm_model *m, size_t xp, size_t yp
 
 int cli_plot_curves(const char *path, const shm_model *m, size_t xp, size_t yp, const double *box,
                     size_t n, const cli_curve *curves, const char *title) {
-  shm_error err;
-  shm_plot *p = shm_plot_create(path, 1, 1, &err);
+  shm_plot *p = open_box(path, m, xp, yp, box, title);
   if (!p)
-    return cli_error(CLI_FAIL, "--plot %s: %s", path, err.msg);
-  char xl[96], yl[96];
-  axis_label(m, xp, xl, sizeof xl);
-  axis_label(m, yp, yl, sizeof yl);
-  shm_plot_axes ax = SHM_PLOT_AXES_AUTO;
-  ax.title = title;
-  ax.xlabel = xl;
-  ax.ylabel = yl;
-  ax.xmin = shm_param_to_display(m, xp, box[0]);
-  ax.xmax = shm_param_to_display(m, xp, box[1]);
-  ax.ymin = shm_param_to_display(m, yp, box[2]);
-  ax.ymax = shm_param_to_display(m, yp, box[3]);
-  shm_plot_panel(p, &ax);
+    return CLI_FAIL;
   for (size_t c = 0; c < n; c++) {
     shm_plot_style st = SHM_PLOT_STYLE_AUTO;
     st.colour = (int)c;
