@@ -32,6 +32,12 @@ static shm_plot *open_fig(const char *path, size_t rows, size_t cols) {
   return fig;
 }
 
+/* The values of a sweep in display units, into out[sw->n]. */
+static void sweep_display(const shm_model *m, const shm_sweep *sw, double *out) {
+  for (size_t i = 0; i < sw->n; i++)
+    out[i] = shm_param_to_display(m, sw->param, sw->value[i]);
+}
+
 /* The (k+1)-th largest of v[n] (n small). */
 static double kth_largest(const double *v, size_t n, size_t k) {
   double best = -HUGE_VAL;
@@ -58,8 +64,7 @@ static int plot_eig_line(const char *path, const shm_model *m, const shm_sweep *
     shm_plot_destroy(fig);
     return cli_error(CLI_FAIL, "--plot: out of memory");
   }
-  for (size_t k = 0; k < n; k++)
-    x[k] = shm_param_to_display(m, sw->param, sw->value[k]);
+  sweep_display(m, sw, x);
   char xl[96];
   plot_param_label(m, sw->param, xl, sizeof xl);
   shm_plot_axes ax = SHM_PLOT_AXES_AUTO;
@@ -114,10 +119,8 @@ static int plot_eig_map(const char *path, const shm_model *m, const shm_sweep *s
     shm_plot_destroy(fig);
     return cli_error(CLI_FAIL, "--plot: out of memory");
   }
-  for (size_t i = 0; i < nx; i++)
-    x[i] = shm_param_to_display(m, sw[0].param, sw[0].value[i]);
-  for (size_t j = 0; j < ny; j++)
-    y[j] = shm_param_to_display(m, sw[1].param, sw[1].value[j]);
+  sweep_display(m, &sw[0], x);
+  sweep_display(m, &sw[1], y);
   /* A symmetric scale set by the unstable side, so that it stands out. */
   double zpos = 0.0, zneg = 0.0;
   for (size_t k = 0; k < nx * ny; k++) {
@@ -273,8 +276,7 @@ static int plot_lc_curves(const char *path, const shm_model *m, size_t n_sweeps,
     shm_plot_destroy(fig);
     return cli_error(CLI_FAIL, "--plot: out of memory");
   }
-  for (size_t i = 0; i < nx; i++)
-    x[i] = shm_param_to_display(m, sw[0].param, sw[0].value[i]);
+  sweep_display(m, &sw[0], x);
   char xl[96];
   plot_param_label(m, sw[0].param, xl, sizeof xl);
   const char *titles[3] = {"Limit-cycle amplitude of #gq (simulation)",
@@ -330,10 +332,8 @@ int plot_limit_cycles(const char *path, const shm_params *ps, size_t n_sweeps,
     shm_plot_destroy(fig);
     return cli_error(CLI_FAIL, "--plot: out of memory");
   }
-  for (size_t i = 0; i < nx; i++)
-    x[i] = shm_param_to_display(m, sw[0].param, sw[0].value[i]);
-  for (size_t j = 0; j < ny; j++)
-    y[j] = shm_param_to_display(m, sw[1].param, sw[1].value[j]);
+  sweep_display(m, &sw[0], x);
+  sweep_display(m, &sw[1], y);
   /* The Hopf curve: max Re lambda = 0 of the equilibrium on the same grid. */
   for (size_t j = 0; j < ny; j++)
     for (size_t i = 0; i < nx; i++) {
