@@ -93,6 +93,17 @@ static double max_of(const double *v, size_t n) {
   return m;
 }
 
+/* Of the values curve_cross finds, the one nearest `target` (NAN if none). */
+static double nearest_cross(const rep_table *t, double fam, const char *xc, double x0,
+                            const char *yc, double target) {
+  double y[16], best = NAN;
+  const size_t n = curve_cross(t, fam, xc, x0, yc, y, 16);
+  for (size_t i = 0; i < n; i++)
+    if (!(fabs(best - target) <= fabs(y[i] - target)))
+      best = y[i];
+  return best;
+}
+
 /* The boundary value of k at speed V for one family (the largest crossing:
  * the gear is stable below it). */
 static double k_boundary(const rep_table *t, double fam, double V) {
@@ -593,13 +604,8 @@ static void methods_linear(rep_ctx *r, vtable *v) {
   const double ve = eig_crossing(r);
   double vb = NAN, vh = NAN, wh = NAN, l1 = NAN;
   rep_table *b = rep_table_read(r->dir, "boundary_V_k_sigma");
-  if (b && r->has_k) {
-    double x[16];
-    const size_t n = curve_cross(b, pval_si(r, "sigma"), "k", r->k, "V", x, 16);
-    for (size_t i = 0; i < n; i++)
-      if (!(fabs(vb - vc) <= fabs(x[i] - vc)))
-        vb = x[i];
-  }
+  if (b && r->has_k)
+    vb = nearest_cross(b, pval_si(r, "sigma"), "k", r->k, "V", vc);
   cont_hopf(r, &vh, &wh, &l1);
   double d = 0;
   const double all[] = {ve, vb, vh};
@@ -663,13 +669,8 @@ static void methods_linear(rep_ctx *r, vtable *v) {
     for (size_t i = 0; i < h->n_rows; i++) {
       if (strcmp(rep_str(h, i, ck), "hopf"))
         continue;
-      double kk[16];
-      const double V = rep_num(h, i, cv), k = rep_num(h, i, cK);
-      const size_t m = curve_cross(b, pval_si(r, "sigma"), "V", V, "k", kk, 16);
-      double best = NAN;
-      for (size_t j = 0; j < m; j++)
-        if (!(fabs(best - k) <= fabs(kk[j] - k)))
-          best = kk[j];
+      const double k = rep_num(h, i, cK);
+      const double best = nearest_cross(b, pval_si(r, "sigma"), "V", rep_num(h, i, cv), "k", k);
       if (isfinite(best)) {
         worst = fmax(worst, fabs(best - k));
         n++;
@@ -699,13 +700,8 @@ static void methods_linear(rep_ctx *r, vtable *v) {
       for (size_t i = 0; c && i < c->n_rows; i++) {
         if (rep_num(c, i, cva) != 1 || rep_num(c, i, cin) != 1)
           continue;
-        double kk[16];
-        const double V = rep_num(c, i, cv), k = rep_num(c, i, cK);
-        const size_t m = curve_cross(b, pval_si(r, "sigma"), "V", V, "k", kk, 16);
-        double best = NAN;
-        for (size_t j = 0; j < m; j++)
-          if (!(fabs(best - k) <= fabs(kk[j] - k)))
-            best = kk[j];
+        const double k = rep_num(c, i, cK);
+        const double best = nearest_cross(b, pval_si(r, "sigma"), "V", rep_num(c, i, cv), "k", k);
         if (isfinite(best)) {
           worst = fmax(worst, fabs(best - k));
           n++;
