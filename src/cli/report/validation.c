@@ -55,7 +55,7 @@ static double pval_si(const rep_ctx *r, const char *name) {
   return i < 0 ? NAN : r->ps->value[i];
 }
 
-/* Rows of table t whose column `col` equals x (relative 1e-9). */
+/* a == b to 1e-9 relative (absolute for |b| < 1). */
 static int eq(double a, double b) { return fabs(a - b) <= 1e-9 * fmax(1.0, fabs(b)); }
 
 /* Where a boundary curve (complex kind, family value fam, NAN: any) crosses
@@ -112,8 +112,8 @@ static double k_boundary(const rep_table *t, double fam, double V) {
   return n ? max_of(k, n) : NAN;
 }
 
-/* The value of `col` at the row of a df / limit-cycle table with V and k
- * given (first cycle row). */
+/* The first row of a df / limit-cycle table at V and k (any k if the table
+ * has no k column); -1 if none. */
 static long find_row(const rep_table *t, double V, double k) {
   const long cv = rep_col(t, "V"), ck = rep_col(t, "k");
   for (size_t i = 0; t && i < t->n_rows; i++)
@@ -122,6 +122,7 @@ static long find_row(const rep_table *t, double V, double k) {
   return -1;
 }
 
+/* The value of column `col` at row (from find_row; NAN for -1). */
 static double cell(const rep_table *t, long row, const char *col) {
   return row < 0 ? NAN : rep_num(t, (size_t)row, rep_col(t, col));
 }
@@ -720,16 +721,12 @@ static void methods_linear(rep_ctx *r, vtable *v) {
   rep_table_free(b);
 }
 
-/* Describing function, simulation and continuation at the gear's k. Writes
- * the comparison table into the page too. A simulated point counts only if
- * its run settled on a cycle (outcome "cycle"): a not-settled run's amplitude
- * is an estimate of a transient, not a value to compare. */
 static int cmp_double(const void *a, const void *b) {
   const double x = *(const double *)a, y = *(const double *)b;
   return (x > y) - (x < y);
 }
 
-/* The first row of the continuation at speed V of kind `kind`, type UZ. */
+/* The first cycle row of type UZ of the continuation at speed V; -1 if none. */
 static long cont_uz_row(const rep_table *c, double V) {
   const long ct = rep_col(c, "type"), ck = rep_col(c, "kind"), cv = rep_col(c, "V");
   for (size_t i = 0; c && i < c->n_rows; i++)
@@ -753,6 +750,10 @@ static void sim_cell(FILE *f, double x, const char *outcome) {
   }
 }
 
+/* Describing function, simulation and continuation at the gear's k. Writes
+ * the comparison table into the page too. A simulated point counts only if
+ * its run settled on a cycle (outcome "cycle"): a not-settled run's amplitude
+ * is an estimate of a transient, not a value to compare. */
 static void methods_cycles(rep_ctx *r, vtable *v) {
   if (!r->unstable_somewhere)
     return;
