@@ -111,6 +111,14 @@ static void family_label(const shm_model *m, const bnd_setup *s, size_t f, char 
            shm_param_to_display(m, s->family.param, s->family.value[f]));
 }
 
+/* "KIND curve at X = x, Y = y: REASON" of a curve that could not be followed. */
+static void failure_text(const shm_model *m, const bnd_setup *s, const shm_boundary_failure *fl,
+                         char *buf, size_t len) {
+  snprintf(buf, len, "%s curve at %s = %.10g, %s = %.10g: %s", shm_boundary_kind_name(fl->kind),
+           m->params[s->xp].name, shm_param_to_display(m, s->xp, fl->x), m->params[s->yp].name,
+           shm_param_to_display(m, s->yp, fl->y), fl->reason);
+}
+
 static void header(shm_csv *csv, const shm_model *m, const bnd_setup *s, int closed_form) {
   const char *cols[14];
   size_t n = 0;
@@ -200,11 +208,9 @@ static int run_numerical(const cli_common *common, const shm_params *ps, bnd_set
     for (size_t q = 0; q < res[f].n_failures; q++) {
       char lab[96];
       family_label(m, s, f, lab, sizeof lab);
-      fprintf(stderr, "shimmy: warning: boundary%s%s: %s curve at %s = %.10g, %s = %.10g: %s\n",
-              lab[0] ? " at " : "", lab, shm_boundary_kind_name(res[f].failure[q].kind),
-              m->params[s->xp].name, shm_param_to_display(m, s->xp, res[f].failure[q].x),
-              m->params[s->yp].name, shm_param_to_display(m, s->yp, res[f].failure[q].y),
-              res[f].failure[q].reason);
+      char what[400];
+      failure_text(m, s, &res[f].failure[q], what, sizeof what);
+      fprintf(stderr, "shimmy: warning: boundary%s%s: %s\n", lab[0] ? " at " : "", lab, what);
     }
   if (rc == CLI_OK && common->plot) {
     cli_boundary_family *fam = calloc(nf, sizeof *fam);
@@ -258,14 +264,11 @@ static int run_numerical(const cli_common *common, const shm_params *ps, bnd_set
                           m->params[s->yp].name,
                           shm_param_to_display(m, s->yp, res[f].region[r].y),
                           res[f].region[r].nodes);
-        for (size_t q = 0; q < res[f].n_failures; q++)
-          shm_csv_comment(csv, "%s%scould not follow a %s curve at %s = %.10g, %s = %.10g: %s",
-                          lab, lab[0] ? ", " : "", shm_boundary_kind_name(res[f].failure[q].kind),
-                          m->params[s->xp].name,
-                          shm_param_to_display(m, s->xp, res[f].failure[q].x),
-                          m->params[s->yp].name,
-                          shm_param_to_display(m, s->yp, res[f].failure[q].y),
-                          res[f].failure[q].reason);
+        for (size_t q = 0; q < res[f].n_failures; q++) {
+          char what[400];
+          failure_text(m, s, &res[f].failure[q], what, sizeof what);
+          shm_csv_comment(csv, "%s%scould not follow a %s", lab, lab[0] ? ", " : "", what);
+        }
         shm_csv_comment(csv, "%s%sseeds %zu (duplicates %zu, neutral saddles %zu), %ld "
                              "Jacobian evaluations",
                         lab, lab[0] ? ", " : "", res[f].seeds, res[f].seeds_duplicate,
