@@ -452,7 +452,9 @@ static const cli_option lc_options[] = {
                       "walking from the more unstable end (much faster maps; follows a "
                       "branch)", 0},
     {"polish", 0, NULL, "refine each cycle by shooting (Newton on the initial state and the "
-                        "period, from the settled cycle): use with a loose --settle-tol", 0},
+                        "period, from the settled cycle; with --method taylor it shoots with dopri5, the "
+                        "variational equations having no Taylor series): use with a loose "
+                        "--settle-tol", 0},
     {"shoot-tol", 1, "TOL", "Newton tolerance of --polish (default 1e-9, relative)", 0},
     {"t-max", 1, "T", "give up after T seconds of simulated time (default 20)", 0},
     {"settle-tol", 1, "TOL", "relative agreement of successive cycles (default 1e-7)", 0},
