@@ -48,6 +48,19 @@ static double norm_inf(size_t n, const double *x) {
   return s;
 }
 
+/* Fill orb with the orbit from x0 of period T (n, n_out, x0, T, residual)
+ * and its Floquet multipliers from the monodromy already in orb->M. */
+static shm_status store(const shm_model *m, const double *x0, double T, double residual,
+                        shm_orbit *orb, shm_error *err) {
+  const size_t n = m->n_states;
+  orb->n = n;
+  orb->n_out = m->n_outputs;
+  memcpy(orb->x0, x0, n * sizeof *x0);
+  orb->T = T;
+  orb->residual = residual;
+  return shm_floquet_compute(n, orb->M, &orb->floquet, err);
+}
+
 /* Evaluate with a flow workspace the caller owns. */
 static shm_status evaluate(shm_flow *fl, const shm_model *m, const double *p, const double *x0,
                            double T, shm_orbit *orb, shm_error *err) {
@@ -60,15 +73,10 @@ static shm_status evaluate(shm_flow *fl, const shm_model *m, const double *p, co
   shm_status st = shm_flow_run(fl, p, x0, T, xT, &w, err);
   if (st != SHM_OK)
     return st;
-  orb->n = n;
-  orb->n_out = m->n_outputs;
-  memcpy(orb->x0, x0, n * sizeof *x0);
-  orb->T = T;
   double r = 0.0;
   for (size_t i = 0; i < n; i++)
     r = fmax(r, fabs(xT[i] - x0[i]));
-  orb->residual = r;
-  return shm_floquet_compute(n, orb->M, &orb->floquet, err);
+  return store(m, x0, T, r, orb, err);
 }
 
 /* The orbit at the converged (x0, T) whose monodromy M and residual r the
@@ -86,13 +94,8 @@ static shm_status finish(shm_flow *fl, const shm_model *m, const double *p, cons
   shm_status st = shm_flow_run(fl, p, x0, T, xT, &w, err);
   if (st != SHM_OK)
     return st;
-  orb->n = n;
-  orb->n_out = m->n_outputs;
-  memcpy(orb->x0, x0, n * sizeof *x0);
-  orb->T = T;
   memcpy(orb->M, M, n * n * sizeof *M);
-  orb->residual = norm_inf(n, r);
-  return shm_floquet_compute(n, orb->M, &orb->floquet, err);
+  return store(m, x0, T, norm_inf(n, r), orb, err);
 }
 
 shm_status shm_orbit_evaluate(const shm_model *m, const double *p, const double *x0, double T,
