@@ -120,18 +120,21 @@ shm_status shm_orbit_evaluate(const shm_model *m, const double *p, const double 
   return st;
 }
 
-/* The residual at (x, T): r[0..n) = x(T) - x, r[n] = phase / |c| (state
- * units); M, fT = f(x(T)) and the phase gradient c into A's last row. */
+/* What the residual of one shooting problem needs: the flow, the model and
+ * its parameters, the options, and the guess xg with fg = f(xg) (the
+ * orthogonal phase condition). */
 typedef struct {
   shm_flow *fl;
   const shm_model *m;
   const double *p;
   const shm_orbit_options *opt;
   const double *xg, *fg;
-  double fg_norm;
   size_t n;
 } shoot_ctx;
 
+/* The residual at (x, T): r[0..n) = x(T) - x, r[n] = phase / |c|_inf (state
+ * units); also M, fT = f(x(T)) and the phase gradient c (the caller scales
+ * it into the last row of the Newton matrix). */
 static shm_status residual(const shoot_ctx *s, const double *x, double T, double *r, double *M,
                            double *fT, double *c, shm_error *err) {
   const size_t n = s->n;
@@ -207,7 +210,7 @@ shm_status shm_orbit_shoot(const shm_model *m, const double *p, const double *x_
     st = shm_error_set(err, SHM_ERHS, "shooting: right-hand side failed at the guess");
     goto done;
   }
-  const shoot_ctx s = {fl, m, p, opt, x_guess, fg, 0.0, n};
+  const shoot_ctx s = {fl, m, p, opt, x_guess, fg, n};
   if ((st = residual(&s, x, T, r, M, fT, c, err)) != SHM_OK)
     goto done;
   while (!converged && it < opt->max_iter) {
