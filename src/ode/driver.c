@@ -471,7 +471,7 @@ static void bracket_changes(shm_ode *o, double t0, double te) {
     double B = 0;
     for (size_t k = 0; k < s->n; k++) {
       const double *a = gc + k * (N + 1);
-      /* functions that differ by a constant (alpha -+ limit) share B */
+      /* functions that differ by a constant (y1 -+ sigma tan(limit)) share B */
       if (k == 0 || memcmp(a + 1, a - N, N * sizeof(double)) != 0) {
         double hp = 1;
         B = 0;

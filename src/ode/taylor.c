@@ -142,9 +142,11 @@ static double step_for(double c1, double c2, size_t N) {
 /* The longest step h_x over which the switching functions' series (whose
  * crossings the driver looks for on them) converge as the state's do: the
  * same rule with the weight atol + rtol |g'| h_x of each function's change
- * over the step. Functions that differ by a constant (alpha -+ limit) are
- * done once. Where the state is linear (outside both tyre limits) its
- * series converge far beyond alpha's, which would otherwise go unchecked. */
+ * over the step. Functions that differ by a constant (somieski's tyre
+ * surfaces, y1 -+ sigma tan(limit)) are done once. A function that is not
+ * one of the state's components (somieski's c psi + T -+ Md in stick) may
+ * converge less far than the state, which the state's rule leaves
+ * unchecked. */
 static double switching_step(const tay_ws *w, double h_x) {
   const size_t N = w->order, L = N + 1;
   double h = h_x;
