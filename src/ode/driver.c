@@ -454,18 +454,17 @@ static void series_bracket(shm_ode *o, size_t k, const double *a, size_t N, doub
 }
 
 /* The first sign change of each switching function in the trial step
- * [t0, te], into the bracket arrays of the family (br_*): the method's
- * samples_in_step interior points of the interpolant split the step, so
- * that an excursion across a surface and back within one long step is seen.
- * A component masked at the start (zero there) counts from the first point
- * where it is nonzero, so that it may still cross within the step (without
- * interior points it is ignored for the step). br_found[k]: 1 if there is a
- * change, in [br_ta[k], br_tb[k]] with the values br_ga[k], br_gb[k]. */
-static void bracket_changes(shm_ode *o, double t0, double te) {
+ * [t0, te], into the bracket arrays of the family (br_*). With the step's
+ * switching series gc (order N, from the method), on those
+ * (series_bracket); else the method's samples_in_step interior points of
+ * the interpolant split the step, so that an excursion across a surface and
+ * back within one long step is seen. A component masked at the start (zero
+ * there) counts from the first point where it is nonzero, so that it may
+ * still cross within the step (without interior points it is ignored for
+ * the step). br_found[k] == BR_FOUND if there is a change, in
+ * [br_ta[k], br_tb[k]] with the values br_ga[k], br_gb[k]. */
+static void bracket_changes(shm_ode *o, const double *gc, size_t N, double t0, double te) {
   fn_set *s = &o->sw;
-  size_t N = 0;
-  const double *gc =
-      o->method->switching_series ? o->method->switching_series(o->ws, &N) : NULL;
   if (gc) {
     const double h = te - t0;
     double B = 0;
@@ -573,10 +572,10 @@ static long first_switch(shm_ode *o, double t0, double te, double *tl_min, doubl
   fn_set *s = &o->sw;
   long best = -1;
   o->n_sw = 0;
-  bracket_changes(o, t0, te);
   size_t N = 0;
   const double *gc =
       o->method->switching_series ? o->method->switching_series(o->ws, &N) : NULL;
+  bracket_changes(o, gc, N, t0, te);
   /* the bracket that ends first holds a root no later than any other's;
    * roots of brackets starting past the earliest root are not needed */
   size_t first = s->n;
