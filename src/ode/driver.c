@@ -404,22 +404,18 @@ static void series_bracket(shm_ode *o, size_t k, const double *a, size_t N, doub
       const double s1 = h * i / SHM_ODE_SERIES_PIECES;
       double d1;
       const double v1 = poly_at(a, N, s1, &d1);
-      if (crossed(v0, v1)) {
+      /* the point checked for a crossing: the piece's end, or its extremum
+       * if the derivative changes sign in it, from heading towards zero */
+      double sx = s1, vx = v1, dx = d1;
+      if (!crossed(v0, v1) && (d0 > 0) != (d1 > 0) && d0 != 0.0 && (v0 > 0) == (d0 < 0)) {
+        sx = poly_extremum(a, N, s0, d0, s1, d1);
+        vx = poly_at(a, N, sx, &dx);
+      }
+      if (crossed(v0, vx)) {
         found = 1;
         sa = s0;
-        sb = s1;
-        db = d1;
-      } else if ((d0 > 0) != (d1 > 0) && d0 != 0.0 && (v0 > 0) == (d0 < 0)) {
-        /* the derivative changes sign, from heading towards zero */
-        const double se = poly_extremum(a, N, s0, d0, s1, d1);
-        double de;
-        const double ve = poly_at(a, N, se, &de);
-        if (crossed(v0, ve)) {
-          found = 1;
-          sa = s0;
-          sb = se;
-          db = de;
-        }
+        sb = sx;
+        db = dx;
       }
       s0 = s1;
       v0 = v1;
