@@ -41,7 +41,7 @@
 #define SHM_DP8_SAFE 0.9          /* safety factor on the optimal step */
 #define SHM_DP8_FAC_MIN (1.0 / 3) /* smallest step ratio h_new / h (Hairer: 0.333) */
 #define SHM_DP8_FAC_MAX 6.0       /* largest step ratio h_new / h */
-#define SHM_DP8_EXPO (1.0 / 8)    /* step-size exponent, 1 / (order of E5 estimate + ...) */
+#define SHM_DP8_EXPO (1.0 / 8)    /* step-size exponent: err is O(h^8) (Hairer: 1/8 - beta/5) */
 #define SHM_DP8_MAX_NONFINITE 8   /* consecutive non-finite trials before failing */
 #define SHM_DP8_KINK_MARGIN 1e-4  /* aim a retry this fraction past a surface */
 #define SHM_DP8_NSTAGES 16        /* 12 stages, the FSAL derivative, 3 dense stages */

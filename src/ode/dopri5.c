@@ -14,7 +14,9 @@
  * exactly; a clipped step does not shrink the next proposal; rhs > 0 halves
  * the step and retries; a non-finite error estimate cuts the step tenfold,
  * and after SHM_DP5_MAX_NONFINITE such failures in a row, or a step-size
- * underflow right after one, the step fails with SHM_ENONFINITE.
+ * underflow right after one, the step fails with SHM_ENONFINITE; a rejected
+ * step that crosses a switching surface is retried just past the surface
+ * (SHM_DP5_KINK_MARGIN; the driver then retakes it onto the surface).
  * Reference: E. Hairer, S. P. Norsett, G. Wanner, Solving Ordinary
  * Differential Equations I, 2nd ed., Springer 1993, II.4-II.6 (Table 5.2,
  * eq. (4.13), (6.12)-(6.13)) and the code DOPRI5 listed there. */
