@@ -67,7 +67,7 @@ double shm_ode_surface_fraction(const shm_system *sys, double t, double h, const
   for (size_t k = 0; k < sys->n_switch; k++) {
     if (!((g0[k] < 0 && g1[k] > 0) || (g0[k] > 0 && g1[k] < 0)))
       continue;
-    /* Illinois on [0, min(1, theta)]: the root of g_k before the best so far */
+    /* Illinois on [0, 1] for g_k's root; theta keeps the earliest over k */
     double sl = 0, gl = g0[k], sr = 1, gr = g1[k];
     int side = 0;
     for (int it = 0; it < 30 && sr - sl > 1e-6; it++) {
