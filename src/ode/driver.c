@@ -404,22 +404,18 @@ static void series_bracket(shm_ode *o, size_t k, const double *a, size_t N, doub
       const double s1 = h * i / SHM_ODE_SERIES_PIECES;
       double d1;
       const double v1 = poly_at(a, N, s1, &d1);
-      if (crossed(v0, v1)) {
+      /* the point checked for a crossing: the piece's end, or its extremum
+       * if the derivative changes sign in it, from heading towards zero */
+      double sx = s1, vx = v1, dx = d1;
+      if (!crossed(v0, v1) && (d0 > 0) != (d1 > 0) && d0 != 0.0 && (v0 > 0) == (d0 < 0)) {
+        sx = poly_extremum(a, N, s0, d0, s1, d1);
+        vx = poly_at(a, N, sx, &dx);
+      }
+      if (crossed(v0, vx)) {
         found = 1;
         sa = s0;
-        sb = s1;
-        db = d1;
-      } else if ((d0 > 0) != (d1 > 0) && d0 != 0.0 && (v0 > 0) == (d0 < 0)) {
-        /* the derivative changes sign, from heading towards zero */
-        const double se = poly_extremum(a, N, s0, d0, s1, d1);
-        double de;
-        const double ve = poly_at(a, N, se, &de);
-        if (crossed(v0, ve)) {
-          found = 1;
-          sa = s0;
-          sb = se;
-          db = de;
-        }
+        sb = sx;
+        db = dx;
       }
       s0 = s1;
       v0 = v1;
@@ -454,24 +450,23 @@ static void series_bracket(shm_ode *o, size_t k, const double *a, size_t N, doub
 }
 
 /* The first sign change of each switching function in the trial step
- * [t0, te], into the bracket arrays of the family (br_*): the method's
- * samples_in_step interior points of the interpolant split the step, so
- * that an excursion across a surface and back within one long step is seen.
- * A component masked at the start (zero there) counts from the first point
- * where it is nonzero, so that it may still cross within the step (without
- * interior points it is ignored for the step). br_found[k]: 1 if there is a
- * change, in [br_ta[k], br_tb[k]] with the values br_ga[k], br_gb[k]. */
-static void bracket_changes(shm_ode *o, double t0, double te) {
+ * [t0, te], into the bracket arrays of the family (br_*). With the step's
+ * switching series gc (order N, from the method), on those
+ * (series_bracket); else the method's samples_in_step interior points of
+ * the interpolant split the step, so that an excursion across a surface and
+ * back within one long step is seen. A component masked at the start (zero
+ * there) counts from the first point where it is nonzero, so that it may
+ * still cross within the step (without interior points it is ignored for
+ * the step). br_found[k] == BR_FOUND if there is a change, in
+ * [br_ta[k], br_tb[k]] with the values br_ga[k], br_gb[k]. */
+static void bracket_changes(shm_ode *o, const double *gc, size_t N, double t0, double te) {
   fn_set *s = &o->sw;
-  size_t N = 0;
-  const double *gc =
-      o->method->switching_series ? o->method->switching_series(o->ws, &N) : NULL;
   if (gc) {
     const double h = te - t0;
     double B = 0;
     for (size_t k = 0; k < s->n; k++) {
       const double *a = gc + k * (N + 1);
-      /* functions that differ by a constant (alpha -+ limit) share B */
+      /* functions that differ by a constant (y1 -+ sigma tan(limit)) share B */
       if (k == 0 || memcmp(a + 1, a - N, N * sizeof(double)) != 0) {
         double hp = 1;
         B = 0;
@@ -573,10 +568,10 @@ static long first_switch(shm_ode *o, double t0, double te, double *tl_min, doubl
   fn_set *s = &o->sw;
   long best = -1;
   o->n_sw = 0;
-  bracket_changes(o, t0, te);
   size_t N = 0;
   const double *gc =
       o->method->switching_series ? o->method->switching_series(o->ws, &N) : NULL;
+  bracket_changes(o, gc, N, t0, te);
   /* the bracket that ends first holds a root no later than any other's;
    * roots of brackets starting past the earliest root are not needed */
   size_t first = s->n;
