@@ -315,6 +315,8 @@ shm_status shm_cont_cycles_from_hopf(const shm_params *ps, size_t ip, double lo,
   const shm_model *m = ps->model;
   if (ip >= m->n_params)
     return shm_error_set(err, SHM_EINVAL, "cycles: parameter index %zu out of range", ip);
+  if (m->n_states > NMAX || m->n_outputs > NMAX)
+    return shm_error_set(err, SHM_EINVAL, "cycles: model '%s' has too many states", m->name);
   if (!(lo < hi) || !(mu_hopf >= lo && mu_hopf <= hi))
     return shm_error_set(err, SHM_EINVAL,
                          "cycles: the Hopf point %s = %g is outside the range [%g, %g]",
