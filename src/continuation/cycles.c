@@ -301,39 +301,56 @@ static void cy_problem(cy_ctx *c, double t_scale, double p_scale, double lo, dou
   pb->count = cy_count;
 }
 
-shm_status shm_cont_cycles_from_hopf(const shm_params *ps, size_t ip, double lo, double hi,
-                                     const double *x_hopf, double mu_hopf,
-                                     const shm_cont_options *opt, shm_branch *br,
-                                     shm_error *err) {
-  shm_cont_options def;
-  if (!opt) {
-    shm_cont_options_default(&def);
-    opt = &def;
+/* The checks and the context shared by the two starts: opt defaulted (into
+ * *def), the arguments, the model's size, the start mu0 (`what`, for the
+ * message) inside [lo, hi], the period *T if given; then c zeroed and
+ * filled, and br set up (emptied) for a cycle branch in parameter ip. */
+static shm_status cy_begin(cy_ctx *c, const shm_params *ps, size_t ip, double lo, double hi,
+                           const double *x0, double mu0, const double *T, const char *what,
+                           const shm_cont_options **opt, shm_cont_options *def, shm_branch *br,
+                           shm_error *err) {
+  if (!*opt) {
+    shm_cont_options_default(def);
+    *opt = def;
   }
-  if (!ps || !br || !x_hopf)
+  if (!ps || !br || !x0)
     return shm_error_set(err, SHM_EINVAL, "cycles: NULL argument");
   const shm_model *m = ps->model;
   if (ip >= m->n_params)
     return shm_error_set(err, SHM_EINVAL, "cycles: parameter index %zu out of range", ip);
   if (m->n_states > NMAX || m->n_outputs > NMAX)
     return shm_error_set(err, SHM_EINVAL, "cycles: model '%s' has too many states", m->name);
-  if (!(lo < hi) || !(mu_hopf >= lo && mu_hopf <= hi))
-    return shm_error_set(err, SHM_EINVAL,
-                         "cycles: the Hopf point %s = %g is outside the range [%g, %g]",
-                         m->params[ip].name, mu_hopf, lo, hi);
+  if (!(lo < hi) || !(mu0 >= lo && mu0 <= hi))
+    return shm_error_set(err, SHM_EINVAL, "cycles: %s %s = %g is outside the range [%g, %g]",
+                         what, m->params[ip].name, mu0, lo, hi);
+  if (T && (!(*T > 0) || !isfinite(*T)))
+    return shm_error_set(err, SHM_EINVAL, "cycles: period T = %g must be > 0 (s)", *T);
+  memset(c, 0, sizeof *c);
+  c->ps = ps;
+  c->m = m;
+  c->opt = *opt;
+  c->ip = ip;
+  c->n = m->n_states;
+  c->nv = c->n + m->n_outputs;
+  c->br = br;
+  branch_setup(br, SHM_BRANCH_CYCLES, c->n, c->nv, ip, ip);
+  return SHM_OK;
+}
+
+shm_status shm_cont_cycles_from_hopf(const shm_params *ps, size_t ip, double lo, double hi,
+                                     const double *x_hopf, double mu_hopf,
+                                     const shm_cont_options *opt, shm_branch *br,
+                                     shm_error *err) {
+  shm_cont_options def;
   cy_ctx c;
-  memset(&c, 0, sizeof c);
-  c.ps = ps;
-  c.m = m;
-  c.opt = opt;
-  c.ip = ip;
-  c.n = m->n_states;
-  c.nv = c.n + m->n_outputs;
-  c.br = br;
-  branch_setup(br, SHM_BRANCH_CYCLES, c.n, c.nv, ip, ip);
+  shm_status st = cy_begin(&c, ps, ip, lo, hi, x_hopf, mu_hopf, NULL, "the Hopf point", &opt,
+                           &def, br, err);
+  if (st != SHM_OK)
+    return st;
+  const shm_model *m = c.m;
   const size_t n = c.n;
   cont_params(ps, 1, &ip, &mu_hopf, c.p);
-  shm_status st = shm_hopf_analyse(m, c.p, x_hopf, 1, &c.hopf, err);
+  st = shm_hopf_analyse(m, c.p, x_hopf, 1, &c.hopf, err);
   if (st != SHM_OK)
     return st;
   c.fl = shm_flow_create(m, opt->orbit.method, &opt->orbit.ode);
@@ -420,33 +437,11 @@ shm_status shm_cont_cycles_from_orbit(const shm_params *ps, size_t ip, double lo
                                       const shm_cont_options *opt, shm_branch *br,
                                       shm_error *err) {
   shm_cont_options def;
-  if (!opt) {
-    shm_cont_options_default(&def);
-    opt = &def;
-  }
-  if (!ps || !br || !x0)
-    return shm_error_set(err, SHM_EINVAL, "cycles: NULL argument");
-  const shm_model *m = ps->model;
-  if (ip >= m->n_params)
-    return shm_error_set(err, SHM_EINVAL, "cycles: parameter index %zu out of range", ip);
-  if (m->n_states > NMAX || m->n_outputs > NMAX)
-    return shm_error_set(err, SHM_EINVAL, "cycles: model '%s' has too many states", m->name);
-  if (!(lo < hi) || !(mu0 >= lo && mu0 <= hi))
-    return shm_error_set(err, SHM_EINVAL,
-                         "cycles: the start %s = %g is outside the range [%g, %g]",
-                         m->params[ip].name, mu0, lo, hi);
-  if (!(T > 0) || !isfinite(T))
-    return shm_error_set(err, SHM_EINVAL, "cycles: period T = %g must be > 0 (s)", T);
   cy_ctx c;
-  memset(&c, 0, sizeof c);
-  c.ps = ps;
-  c.m = m;
-  c.opt = opt;
-  c.ip = ip;
-  c.n = m->n_states;
-  c.nv = c.n + m->n_outputs;
-  c.br = br;
-  branch_setup(br, SHM_BRANCH_CYCLES, c.n, c.nv, ip, ip);
+  shm_status st = cy_begin(&c, ps, ip, lo, hi, x0, mu0, &T, "the start", &opt, &def, br, err);
+  if (st != SHM_OK)
+    return st;
+  const shm_model *m = c.m;
   const size_t n = c.n;
   c.fl = shm_flow_create(m, opt->orbit.method, &opt->orbit.ode);
   if (!c.fl)
@@ -464,7 +459,6 @@ shm_status shm_cont_cycles_from_orbit(const shm_params *ps, size_t ip, double lo
   /* State scales from the start orbit's half-ranges (one flow with its
    * extrema), as the LP curves do: the scaled phase condition and arclength
    * of cycles from a Hopf point, without an eigenvector. */
-  shm_status st;
   {
     double F[NMAX + 1], tests[PAL_MAX_TESTS], amp[NMAX];
     for (size_t i = 0; i < n; i++)
