@@ -93,15 +93,10 @@ static shm_status lp_flow(lp_ctx *c, const double *x0, double T, const double *m
   return st;
 }
 
-/* A = [[M - I, f(x(T))], [f_ref^T, 0]] ((n+1) x (n+1), row-major) at u. */
-static shm_status lp_matrix(lp_ctx *c, const double *u, double *A, shm_error *err) {
+/* A = [[M - I, fT], [f_ref^T, 0]] ((n+1) x (n+1), row-major) from the
+ * monodromy M and fT = f(x(T)). */
+static void lp_fill_matrix(const lp_ctx *c, const double *M, const double *fT, double *A) {
   const size_t n = c->n, na = n + 1;
-  double xT[NMAX], M[NMAX * NMAX], fT[NMAX];
-  shm_status st = lp_flow(c, u, u[n], u + n + 1, xT, M, 0, NULL, 0, err);
-  if (st != SHM_OK)
-    return st;
-  if (shm_model_rhs_at(c->m, u[n], xT, c->p, fT) != 0)
-    return shm_error_set(err, SHM_ERHS, "LP curve: right-hand side failed");
   for (size_t i = 0; i < n; i++) {
     for (size_t j = 0; j < n; j++)
       A[i * na + j] = M[i * n + j] - (i == j);
@@ -110,6 +105,18 @@ static shm_status lp_matrix(lp_ctx *c, const double *u, double *A, shm_error *er
   for (size_t j = 0; j < n; j++)
     A[n * na + j] = c->ref_g[j];
   A[n * na + n] = 0.0;
+}
+
+/* A = [[M - I, f(x(T))], [f_ref^T, 0]] ((n+1) x (n+1), row-major) at u. */
+static shm_status lp_matrix(lp_ctx *c, const double *u, double *A, shm_error *err) {
+  const size_t n = c->n;
+  double xT[NMAX], M[NMAX * NMAX], fT[NMAX];
+  shm_status st = lp_flow(c, u, u[n], u + n + 1, xT, M, 0, NULL, 0, err);
+  if (st != SHM_OK)
+    return st;
+  if (shm_model_rhs_at(c->m, u[n], xT, c->p, fT) != 0)
+    return shm_error_set(err, SHM_ERHS, "LP curve: right-hand side failed");
+  lp_fill_matrix(c, M, fT, A);
   return SHM_OK;
 }
 
@@ -182,14 +189,7 @@ static shm_status lp_eval(void *vc, const double *u, double *F, double *J, int f
     return st;
   if (shm_model_rhs_at(c->m, T, xT, c->p, fT) != 0)
     return shm_error_set(err, SHM_ERHS, "LP curve: right-hand side failed");
-  for (size_t i = 0; i < n; i++) {
-    for (size_t j = 0; j < n; j++)
-      A[i * na + j] = M[i * n + j] - (i == j);
-    A[i * na + n] = fT[i];
-  }
-  for (size_t j = 0; j < n; j++)
-    A[n * na + j] = c->ref_g[j];
-  A[n * na + n] = 0.0;
+  lp_fill_matrix(c, M, fT, A);
   double phase = 0.0;
   for (size_t i = 0; i < n; i++) {
     F[i] = xT[i] - u[i];
