@@ -298,22 +298,51 @@ shm_status pal_tangent(const pal_problem *pb, const shm_cont_options *opt, const
   return st;
 }
 
+/* The Illinois method (regula falsi that halves the stale end's value when
+ * the same end is kept twice) on a bracket [sa, sb] of a sign change. */
+typedef struct {
+  double sa, fa, sb, fb;
+  int side; /* the end replaced last: 1 for b, -1 for a, 0 none yet */
+} illinois;
+
+/* The next trial point: the secant through the ends, or the midpoint if
+ * that falls outside the bracket. */
+static double illinois_trial(const illinois *il) {
+  const double s = il->sb - il->fb * (il->sb - il->sa) / (il->fb - il->fa);
+  return s > fmin(il->sa, il->sb) && s < fmax(il->sa, il->sb) ? s : 0.5 * (il->sa + il->sb);
+}
+
+/* The bracket after the value f at the trial point s. */
+static void illinois_update(illinois *il, double s, double f) {
+  if ((f > 0) == (il->fb > 0)) {
+    il->sb = s;
+    il->fb = f;
+    if (il->side == 1)
+      il->fa *= 0.5;
+    il->side = 1;
+  } else {
+    il->sa = s;
+    il->fa = f;
+    if (il->side == -1)
+      il->fb *= 0.5;
+    il->side = -1;
+  }
+}
+
 /* Locate the zero of test k over the step (u, t, ds) by Illinois in s. */
 static int locate_test(pal_ws *w, const double *u, const double *t, double ds, size_t k,
                        double fa, double fb, double *out, double *s_out, double *tests,
                        double *tn, shm_error *err) {
   const size_t n = w->n;
-  double sa = 0.0, sb = ds, s = ds;
-  int side = 0;
+  illinois il = {0.0, fa, ds, fb, 0};
+  double s = ds;
   double *up = malloc(2 * n * sizeof(double));
   if (!up)
     return -1;
   double *v = up + n;
   memcpy(v, u, n * sizeof(double));
   for (int it = 0; it < w->opt->max_locate; it++) {
-    s = sb - fb * (sb - sa) / (fb - fa);
-    if (!(s > fmin(sa, sb) && s < fmax(sa, sb)))
-      s = 0.5 * (sa + sb);
+    s = illinois_trial(&il);
     for (size_t i = 0; i < n; i++)
       up[i] = v[i] = u[i] + s * t[i];
     if (correct(w, v, t, up, 0, 0.0, NULL, err) != 0 || full_eval(w, v, t, tests, tn, err) != SHM_OK) {
@@ -322,21 +351,9 @@ static int locate_test(pal_ws *w, const double *u, const double *t, double ds, s
     }
     const double f = tests[k];
     memcpy(out, v, n * sizeof(double));
-    if (f == 0.0 || fabs(sb - sa) <= w->opt->locate_tol * fabs(ds))
+    if (f == 0.0 || fabs(il.sb - il.sa) <= w->opt->locate_tol * fabs(ds))
       break;
-    if ((f > 0) == (fb > 0)) {
-      sb = s;
-      fb = f;
-      if (side == 1)
-        fa *= 0.5;
-      side = 1;
-    } else {
-      sa = s;
-      fa = f;
-      if (side == -1)
-        fb *= 0.5;
-      side = -1;
-    }
+    illinois_update(&il, s, f);
   }
   *s_out = s;
   free(up);
@@ -354,13 +371,12 @@ static int locate_value(pal_ws *w, const double *u, const double *v, const doubl
   double *up = malloc(n * sizeof(double));
   if (!up)
     return -1;
-  double sa = 0.0, fa = u[idx] - value, sb = ds, fb = v[idx] - value, s = ds;
+  illinois il = {0.0, u[idx] - value, ds, v[idx] - value, 0};
+  double s = ds;
   const double tol = 1e-13 * fmax(fabs(value), 1.0);
-  int side = 0, done = 0;
+  int done = 0;
   for (int it = 0; it < w->opt->max_locate && !done; it++) {
-    s = sb - fb * (sb - sa) / (fb - fa);
-    if (!(s > fmin(sa, sb) && s < fmax(sa, sb)))
-      s = 0.5 * (sa + sb);
+    s = illinois_trial(&il);
     for (size_t i = 0; i < n; i++)
       up[i] = out[i] = u[i] + s * t[i];
     if (correct(w, out, t, up, 0, 0.0, NULL, err) != 0) {
@@ -370,19 +386,8 @@ static int locate_value(pal_ws *w, const double *u, const double *v, const doubl
     const double f = out[idx] - value;
     if (fabs(f) <= tol)
       done = 1;
-    else if ((f > 0) == (fb > 0)) {
-      sb = s;
-      fb = f;
-      if (side == 1)
-        fa *= 0.5;
-      side = 1;
-    } else {
-      sa = s;
-      fa = f;
-      if (side == -1)
-        fb *= 0.5;
-      side = -1;
-    }
+    else
+      illinois_update(&il, s, f);
   }
   free(up);
   *s_out = s;
