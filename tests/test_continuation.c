@@ -452,7 +452,13 @@ static void test_hopf_curve(void) {
   }
   CHECK(checked == hc.n);
   CHECK(worst < 1e-8);
-  /* The start, a point of the one-parameter run, is on the curve. */
+  /* The start, the Hopf point of the one-parameter run at k = -10, is a
+   * point of the curve. */
+  size_t at_start = 0;
+  for (size_t i = 0; i < hc.n; i++)
+    if (fabs(hc.pt[i].param2 + 10) <= 1e-12 && fabs(hc.pt[i].param - eq.pt[h].param) <= 1e-9)
+      at_start++;
+  CHECK(at_start == 1);
   printf("Hopf curve vs eigenvalue bisection in k at %zu points: worst difference %.2g; ends "
          "(V, k) = (%g, %g) and (%g, %g); most damping needed k = %.6g at V = %.6g\n",
          checked, worst, hc.pt[0].param, hc.pt[0].param2, hc.pt[hc.n - 1].param,
