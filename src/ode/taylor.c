@@ -46,7 +46,9 @@
 
 #define SHM_TAY_SAFE 0.9        /* safety factor on the step */
 #define SHM_TAY_ORDER_MIN 4     /* lowest order chosen from the tolerances */
+#ifndef SHM_TAY_ORDER_EXTRA
 #define SHM_TAY_ORDER_EXTRA 7   /* added to ceil(-ln(tol)/2) (Jorba & Zou: 1) */
+#endif
 #define SHM_TAY_MAX_RETRY 8     /* retries of a recoverable callback failure */
 #define SHM_TAY_SURFACE_SAMPLES 3 /* interior points checked for a surface (method.h) */
 
@@ -57,7 +59,6 @@ typedef struct {
   double t, t_prev; /* last step [t_prev, t]; t_prev == t: none since reset */
   double *x;        /* state at t */
   double *c;        /* the last step's series at t_prev, c[k n + i] */
-  double *ct;       /* the same by component, ct[i (order + 1) + k], for Horner */
   double *gc;       /* the switching functions' series (sys->taylor_switching), or NULL */
   long steps, rejected, nexp;
 } tay_ws;
@@ -84,13 +85,12 @@ static void *tay_create(const shm_system *sys, const shm_ode_options *opt) {
   w->atol = opt->atol;
   w->h_init = opt->h_init;
   w->h_max = opt->h_max > 0 ? opt->h_max : HUGE_VAL;
-  w->x = calloc((2 * w->order + 3) * (w->n ? w->n : 1), sizeof(double));
+  w->x = calloc((w->order + 2) * (w->n ? w->n : 1), sizeof(double));
   if (!w->x) {
     free(w);
     return NULL;
   }
   w->c = w->x + w->n;
-  w->ct = w->c + (w->order + 1) * w->n;
   if (sys->taylor_switching && sys->n_switch) {
     w->gc = calloc((w->order + 1) * sys->n_switch, sizeof(double));
     if (!w->gc) {
@@ -161,24 +161,38 @@ static double switching_step(const tay_ws *w, double h_x) {
   return h;
 }
 
-/* The series of the last step at s = t - t_prev, into x: Horner on each
- * component's contiguous coefficients (interpolation is most of this
- * method's work: output samples, surface checks and roots). */
+/* The series of the last step at s = t - t_prev, into x: Horner on all
+ * components at once, order by order (interpolation is most of this
+ * method's work: output samples, surface checks and roots). The n = 3 case
+ * (somieski) keeps its three sums in registers: callgrind counted 2.6 M
+ * instructions for the benchmark's 9 500 sums done a component at a time
+ * on a transposed copy, plus 1.3 M for the copy, against ~1.3 M this way
+ * (the same operations in the same order: the sums are bit-identical). */
 static void sum_series(const tay_ws *w, double s, double *restrict x) {
-  const size_t N = w->order;
-  for (size_t i = 0; i < w->n; i++) {
-    const double *restrict a = w->ct + i * (N + 1);
-    double acc = a[N];
-#pragma GCC unroll 4
-    for (size_t k = N; k-- > 0;)
-      acc = acc * s + a[k];
-    x[i] = acc;
+  const size_t n = w->n, N = w->order;
+  const double *restrict c = w->c;
+  if (n == 3) {
+    double a0 = c[3 * N], a1 = c[3 * N + 1], a2 = c[3 * N + 2];
+    for (size_t k = N; k-- > 0;) {
+      a0 = a0 * s + c[3 * k];
+      a1 = a1 * s + c[3 * k + 1];
+      a2 = a2 * s + c[3 * k + 2];
+    }
+    x[0] = a0;
+    x[1] = a1;
+    x[2] = a2;
+    return;
   }
+  for (size_t i = 0; i < n; i++)
+    x[i] = c[N * n + i];
+  for (size_t k = N; k-- > 0;)
+    for (size_t i = 0; i < n; i++)
+      x[i] = x[i] * s + c[k * n + i];
 }
 
 static shm_status tay_step(void *ws, double t_limit, char *msg, size_t len) {
   tay_ws *w = ws;
-  const size_t n = w->n, N = w->order;
+  const size_t N = w->order;
   if (!(t_limit > w->t)) {
     snprintf(msg, len, "step limit %.17g is not past t = %.17g", t_limit, w->t);
     return SHM_EINVAL;
@@ -196,9 +210,6 @@ static shm_status tay_step(void *ws, double t_limit, char *msg, size_t len) {
              rc > 0 ? ", recoverable, persisting" : "", w->t);
     return SHM_ERHS;
   }
-  for (size_t k = 0; k <= N; k++)
-    for (size_t i = 0; i < n; i++)
-      w->ct[i * (N + 1) + k] = w->c[k * n + i];
   const double c1 = scaled(w, N - 1), c2 = scaled(w, N);
   /* a non-finite coefficient propagates to the last ones (and to the state,
    * which the driver checks) */
