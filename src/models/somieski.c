@@ -16,6 +16,7 @@
 #include "shimmy/somieski.h"
 
 #include <math.h>
+#include <string.h>
 
 #include "shimmy/df.h"
 #include "shimmy/taylor.h"
@@ -146,6 +147,17 @@ static int inside(double alpha, double alpha1, double limit) {
   return a < limit || (a == limit && alpha * alpha1 <= 0.0);
 }
 
+/* tan(a) for the two tyre limits (slot 0: delta, 1: alpha_g), kept per
+ * thread for the last a: the switching series need them at every step. */
+static double tan_of(double a, int slot) {
+  static _Thread_local double key[2] = {NAN, NAN}, val[2];
+  if (key[slot] != a) {
+    key[slot] = a;
+    val[slot] = tan(a);
+  }
+  return val[slot];
+}
+
 /* Taylor coefficients (taylor.h) of the solution through x, P, W, Y the
  * series of psi, psi_dot and y1 (c[3k + i]): with r = y1/sigma,
  * u = 1 + r^2, alpha = atan r (alpha' = r'/u), th = pi alpha/alpha_g,
@@ -226,17 +238,22 @@ static int somieski_taylor(double t, const double *x, const double *p, unsigned 
   if (!gc)
     return 0;
   const size_t L = order + 1;
-  const double ytd = sigma * tan(p[SHM_SOM_DELTA]), ytg = sigma * tan(ag);
-  const double ylim[4] = {ytd, -ytd, ytg, -ytg};
-  for (size_t i = 0; i < 4; i++)
-    for (size_t k = 0; k <= order; k++)
-      gc[i * L + k] = c[N * k + Y] - (k == 0 ? ylim[i] : 0.0);
+  const double ytd = sigma * tan_of(p[SHM_SOM_DELTA], 0), ytg = sigma * tan_of(ag, 1);
+  gc[0] = c[Y] - ytd;
+  gc[L] = c[Y] + ytd;
+  gc[2 * L] = c[Y] - ytg;
+  gc[3 * L] = c[Y] + ytg;
+  for (size_t k = 1; k <= order; k++) /* the tyre surfaces: y1's series */
+    gc[k] = gc[L + k] = gc[2 * L + k] = gc[3 * L + k] = c[N * k + Y];
   double *g4 = gc + SW_FRICTION * L, *g5 = gc + SW_FRICTION_NEG * L;
+  if (Md == 0.0) { /* the constant 1 */
+    memset(g4, 0, 2 * L * sizeof *g4);
+    g4[0] = g5[0] = 1.0;
+    return 0;
+  }
   for (size_t k = 0; k <= order; k++) {
     const double c0 = k == 0 ? 1.0 : 0.0;
-    if (Md == 0.0) {
-      g4[k] = g5[k] = c0;
-    } else if (stick) {
+    if (stick) {
       const double Mo = cpsi * c[N * k + P] + T[k];
       g4[k] = Mo - Md * c0;
       g5[k] = Mo + Md * c0;
