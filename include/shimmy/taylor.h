@@ -29,6 +29,7 @@ extern "C" {
 /* (a b)[k] = sum_{j=0..k} a[j] b[k-j]. */
 static inline double shm_tay_mul(const double *a, const double *b, size_t k) {
   double s = 0.0;
+#pragma GCC unroll 4
   for (size_t j = 0; j <= k; j++)
     s += a[j] * b[k - j];
   return s;
@@ -37,6 +38,7 @@ static inline double shm_tay_mul(const double *a, const double *b, size_t k) {
 /* (a a)[k], with the symmetric terms once. */
 static inline double shm_tay_sqr(const double *a, size_t k) {
   double s = 0.0;
+#pragma GCC unroll 4
   for (size_t j = 0; j < (k + 1) / 2; j++)
     s += a[j] * a[k - j];
   s *= 2.0;
@@ -49,6 +51,7 @@ static inline double shm_tay_sqr(const double *a, size_t k) {
  * known, b[0] != 0. */
 static inline double shm_tay_div(const double *a, const double *b, const double *q, size_t k) {
   double s = a[k];
+#pragma GCC unroll 4
   for (size_t j = 0; j < k; j++)
     s -= q[j] * b[k - j];
   return s / b[0];
@@ -63,6 +66,7 @@ static inline double shm_tay_div(const double *a, const double *b, const double 
  * f[k] = (k r[k] - sum_{j=1..k-1} df[j] u[k-j]) / (k u[0]). */
 static inline double shm_tay_atan(const double *r, const double *u, const double *df, size_t k) {
   double s = (double)k * r[k];
+#pragma GCC unroll 4
   for (size_t j = 1; j < k; j++)
     s -= df[j] * u[k - j];
   return s / ((double)k * u[0]);
@@ -73,6 +77,7 @@ static inline double shm_tay_atan(const double *r, const double *u, const double
  * k sn[k] = sum_{j=1..k} dth[j] cs[k-j], k cs[k] = -sum_{j=1..k} dth[j] sn[k-j]. */
 static inline void shm_tay_sincos(const double *dth, double *sn, double *cs, size_t k) {
   double s = 0.0, c = 0.0;
+#pragma GCC unroll 4
   for (size_t j = 1; j <= k; j++) {
     s += dth[j] * cs[k - j];
     c -= dth[j] * sn[k - j];
@@ -85,6 +90,7 @@ static inline void shm_tay_sincos(const double *dth, double *sn, double *cs, siz
  * (e' = e a'): k e[k] = sum_{j=1..k} da[j] e[k-j]. */
 static inline double shm_tay_exp(const double *da, const double *e, size_t k) {
   double s = 0.0;
+#pragma GCC unroll 4
   for (size_t j = 1; j <= k; j++)
     s += da[j] * e[k - j];
   return s / (double)k;

@@ -339,6 +339,7 @@ static void accept(shm_ode *o, double t_end, const double *x_end) {
 /* The polynomial a[0..N] and its derivative at s, in one Horner pass. */
 static double poly_at(const double *a, size_t N, double s, double *deriv) {
   double v = a[N], d = 0.0;
+#pragma GCC unroll 4
   for (size_t j = N; j-- > 0;) {
     d = d * s + v;
     v = v * s + a[j];
