@@ -28,13 +28,16 @@ static double sum(const double *a, size_t n, double s) {
 /* The series of atan, sin, cos, exp, a quotient, a square and a product of
  * linear arguments, summed at points inside their radius of convergence. */
 static void test_recurrences(void) {
+  /* the reciprocals the recurrences multiply by: 1/k, rounded as division rounds */
+  for (size_t k = 1; k <= SHM_TAYLOR_MAX_ORDER + 1; k++)
+    CHECK(shm_tay_recip[k] == 1.0 / (double)k);
   /* atan(r), r = 1 + 0.5 s: singular where r = +-i, |s| = 2 sqrt(2) */
   double r[N + 1] = {1.0, 0.5}, u[N + 1], f[N + 1], df[N + 1];
   u[0] = 1 + r[0] * r[0];
   f[0] = atan(r[0]);
   df[0] = 0;
   for (size_t k = 1; k <= N; k++) {
-    f[k] = shm_tay_atan(r, u, df, k);
+    f[k] = shm_tay_atan(r, u, df, k, 1.0 / u[0]);
     df[k] = (double)k * f[k];
     u[k] = shm_tay_sqr(r, k);
   }

@@ -26,6 +26,12 @@ extern "C" {
 /* The highest series order a model's taylor callback must support. */
 #define SHM_TAYLOR_MAX_ORDER 40
 
+/* shm_tay_recip[k] = 1/k (rounded to nearest) for k = 1..SHM_TAYLOR_MAX_ORDER + 1
+ * ([0] = 0): the recurrences multiply by it rather than divide (on this
+ * machine the ~100 divisions of a step of order 17 cost ~10 % of the
+ * benchmark's integration time, measured). */
+extern const double shm_tay_recip[SHM_TAYLOR_MAX_ORDER + 2];
+
 /* (a b)[k] = sum_{j=0..k} a[j] b[k-j]. */
 static inline double shm_tay_mul(const double *a, const double *b, size_t k) {
   double s = 0.0;
@@ -61,15 +67,16 @@ static inline double shm_tay_div(const double *a, const double *b, const double 
  * the form da[j] = j a[j] (the coefficients of s a'(t0 + s)), which the
  * caller keeps alongside a: it saves a multiplication in every term. */
 
-/* f = atan(r), k >= 1, with u = 1 + r^2 known to order k - 1 and
- * df[j] = j f[j] for j < k (f' u = r'):
+/* f = atan(r), k >= 1, with u = 1 + r^2 known to order k - 1,
+ * df[j] = j f[j] for j < k (f' u = r') and inv_u0 = 1 / u[0]:
  * f[k] = (k r[k] - sum_{j=1..k-1} df[j] u[k-j]) / (k u[0]). */
-static inline double shm_tay_atan(const double *r, const double *u, const double *df, size_t k) {
+static inline double shm_tay_atan(const double *r, const double *u, const double *df, size_t k,
+                                  double inv_u0) {
   double s = (double)k * r[k];
 #pragma GCC unroll 4
   for (size_t j = 1; j < k; j++)
     s -= df[j] * u[k - j];
-  return s / ((double)k * u[0]);
+  return s * shm_tay_recip[k] * inv_u0;
 }
 
 /* sn = sin(th), cs = cos(th), k >= 1, both known to order k - 1, with
@@ -82,8 +89,8 @@ static inline void shm_tay_sincos(const double *dth, double *sn, double *cs, siz
     s += dth[j] * cs[k - j];
     c -= dth[j] * sn[k - j];
   }
-  sn[k] = s / (double)k;
-  cs[k] = c / (double)k;
+  sn[k] = s * shm_tay_recip[k];
+  cs[k] = c * shm_tay_recip[k];
 }
 
 /* e = exp(a), k >= 1, e known to order k - 1, da[j] = j a[j] for j <= k
@@ -93,7 +100,7 @@ static inline double shm_tay_exp(const double *da, const double *e, size_t k) {
 #pragma GCC unroll 4
   for (size_t j = 1; j <= k; j++)
     s += da[j] * e[k - j];
-  return s / (double)k;
+  return s * shm_tay_recip[k];
 }
 
 #ifdef __cplusplus

@@ -192,6 +192,7 @@ static int somieski_taylor(double t, const double *x, const double *p, unsigned 
   double r[MAXO], u[MAXO], al[MAXO], dal[MAXO], dth[MAXO], sn[MAXO], cs[MAXO], T[MAXO];
   r[0] = x[Y] / sigma;
   u[0] = 1.0 + r[0] * r[0];
+  const double inv_u0 = 1.0 / u[0], inv_sigma = 1.0 / sigma, inv_Iz = 1.0 / Iz;
   al[0] = atan(r[0]);
   dal[0] = dth[0] = 0.0;
   const double alpha1 = (V * x[P] + (stick ? 0.0 : ea * x[W]) - Vs * x[Y]) / (sigma * u[0]);
@@ -208,8 +209,8 @@ static int somieski_taylor(double t, const double *x, const double *p, unsigned 
   for (size_t k = 0;; k++) {
     const double *ck = c + N * k;
     if (k > 0 && need_alpha) { /* the k-th coefficients of alpha and T */
-      r[k] = ck[Y] / sigma;
-      al[k] = shm_tay_atan(r, u, dal, k);
+      r[k] = ck[Y] * inv_sigma;
+      al[k] = shm_tay_atan(r, u, dal, k, inv_u0);
       dal[k] = (double)k * al[k];
       u[k] = shm_tay_sqr(r, k);
       T[k] = lin_fy && need_T ? -kfy * al[k] : 0.0;
@@ -224,7 +225,7 @@ static int somieski_taylor(double t, const double *x, const double *p, unsigned 
     if (k == order)
       break;
     double *cn = c + N * (k + 1);
-    const double inv = 1.0 / (double)(k + 1);
+    const double inv = shm_tay_recip[k + 1];
     if (stick) {
       cn[P] = cn[W] = 0.0;
       cn[Y] = (V * ck[P] - Vs * ck[Y]) * inv;
@@ -232,7 +233,7 @@ static int somieski_taylor(double t, const double *x, const double *p, unsigned 
     }
     const double M = cpsi * ck[P] + cw * ck[W] + T[k] + (k == 0 ? M5 : 0.0);
     cn[P] = ck[W] * inv;
-    cn[W] = M / Iz * inv;
+    cn[W] = M * inv_Iz * inv;
     cn[Y] = (V * ck[P] + ea * ck[W] - Vs * ck[Y]) * inv;
   }
   if (!gc)

@@ -52,6 +52,13 @@
 #define SHM_TAY_MAX_RETRY 8     /* retries of a recoverable callback failure */
 #define SHM_TAY_SURFACE_SAMPLES 3 /* interior points checked for a surface (method.h) */
 
+#define RECIP4(k) 1.0 / (k), 1.0 / ((k) + 1), 1.0 / ((k) + 2), 1.0 / ((k) + 3)
+const double shm_tay_recip[SHM_TAYLOR_MAX_ORDER + 2] = {
+    0.0,         1.0,         1.0 / 2,     1.0 / 3,     RECIP4(4),  RECIP4(8),  RECIP4(12),
+    RECIP4(16),  RECIP4(20),  RECIP4(24),  RECIP4(28),  RECIP4(32), RECIP4(36), 1.0 / 40,
+    1.0 / 41};
+_Static_assert(SHM_TAYLOR_MAX_ORDER == 40, "shm_tay_recip: one entry per order up to the maximum + 1");
+
 typedef struct {
   const shm_system *sys;
   size_t n, order;
