@@ -158,6 +158,60 @@ static double tan_of(double a, int slot) {
   return val[slot];
 }
 
+/* The series of the solution and of the tyre moment in one region of the
+ * tyre laws and one friction mode (somieski_taylor): the loop is compiled
+ * once for each combination of the flags, which are constants in each copy
+ * (lin: Fy linear in alpha, sinm: Mz on its sine, stick; alpha's series is
+ * needed if lin or sinm). A copy without branches on them in the loop cost
+ * ~25 % fewer instructions than one loop testing them at every order. */
+typedef struct {
+  double V, Vs, ea, cpsi, cw, inv_Iz, inv_sigma, inv_u0, kfy, kmz, pi_ag, M5;
+  int T_last; /* T needed to the last order (the STICK friction surfaces) */
+} series_consts;
+
+enum { SER_MAXO = SHM_TAYLOR_MAX_ORDER + 1 };
+typedef struct {
+  double r[SER_MAXO], u[SER_MAXO], al[SER_MAXO], dal[SER_MAXO], dth[SER_MAXO], sn[SER_MAXO],
+      cs[SER_MAXO], T[SER_MAXO];
+} series_work;
+
+static inline __attribute__((always_inline)) void
+series_loop(const series_consts *q, series_work *w, size_t order, double *c, const int lin,
+            const int sinm, const int stick) {
+  enum { P = SHM_SOM_PSI, W = SHM_SOM_PSI_DOT, Y = SHM_SOM_Y1, N = SHM_SOM_NSTATES };
+  for (size_t k = 0;; k++) {
+    const double *ck = c + N * k;
+    if (k > 0 && (lin || sinm) && (k < order || q->T_last)) {
+      /* the k-th coefficients of alpha and T */
+      w->r[k] = ck[Y] * q->inv_sigma;
+      w->al[k] = shm_tay_atan(w->r, w->u, w->dal, k, q->inv_u0);
+      w->dal[k] = (double)k * w->al[k];
+      w->u[k] = shm_tay_sqr(w->r, k);
+      w->T[k] = lin ? -q->kfy * w->al[k] : 0.0;
+      if (sinm) {
+        w->dth[k] = q->pi_ag * w->dal[k];
+        shm_tay_sincos(w->dth, w->sn, w->cs, k);
+        w->T[k] += q->kmz * w->sn[k];
+      }
+    } else if (k > 0) {
+      w->T[k] = 0.0;
+    }
+    if (k == order)
+      break;
+    double *cn = c + N * (k + 1);
+    const double inv = shm_tay_recip[k + 1];
+    if (stick) {
+      cn[P] = cn[W] = 0.0;
+      cn[Y] = (q->V * ck[P] - q->Vs * ck[Y]) * inv;
+      continue;
+    }
+    const double M = q->cpsi * ck[P] + q->cw * ck[W] + w->T[k] + (k == 0 ? q->M5 : 0.0);
+    cn[P] = ck[W] * inv;
+    cn[W] = M * q->inv_Iz * inv;
+    cn[Y] = (q->V * ck[P] + q->ea * ck[W] - q->Vs * ck[Y]) * inv;
+  }
+}
+
 /* Taylor coefficients (taylor.h) of the solution through x, P, W, Y the
  * series of psi, psi_dot and y1 (c[3k + i]): with r = y1/sigma,
  * u = 1 + r^2, alpha = atan r (alpha' = r'/u), th = pi alpha/alpha_g,
@@ -172,69 +226,56 @@ static double tan_of(double a, int slot) {
  * series needs no atan and converges wherever the state's does); friction:
  * the constant 1 without it, psi_dot while slipping, c psi + T -+ Md in
  * STICK. Cost: 4 products of series per order inside both limits, none
- * outside both, where the dynamics are linear. */
+ * outside both, where the dynamics are linear. T's coefficient of the last
+ * order is only computed where the STICK surfaces need it. */
 static int somieski_taylor(double t, const double *x, const double *p, unsigned mode,
                            size_t order, double *c, double *gc) {
   (void)t;
   enum { P = SHM_SOM_PSI, W = SHM_SOM_PSI_DOT, Y = SHM_SOM_Y1, N = SHM_SOM_NSTATES };
-  enum { MAXO = SHM_TAYLOR_MAX_ORDER + 1 };
   const double V = p[SHM_SOM_V], sigma = p[SHM_SOM_SIGMA], Fz = p[SHM_SOM_FZ];
   const double Iz = p[SHM_SOM_IZ], e = p[SHM_SOM_E], ag = p[SHM_SOM_ALPHA_G];
-  const double cpsi = p[SHM_SOM_C], cw = p[SHM_SOM_K] + p[SHM_SOM_KAPPA] / V;
-  const double ea = e - p[SHM_SOM_A], Vs = V / sigma, Md = p[SHM_SOM_MD];
+  const double Md = p[SHM_SOM_MD];
   const int stick = mode == SHM_SOM_STICK;
   if (order > SHM_TAYLOR_MAX_ORDER)
     return -1;
   for (size_t i = 0; i < N; i++)
     c[i] = x[i];
+  series_consts q = {.V = V,
+                     .Vs = V / sigma,
+                     .ea = e - p[SHM_SOM_A],
+                     .cpsi = p[SHM_SOM_C],
+                     .cw = p[SHM_SOM_K] + p[SHM_SOM_KAPPA] / V,
+                     .inv_Iz = 1.0 / Iz,
+                     .inv_sigma = 1.0 / sigma,
+                     .kfy = Fz * e * p[SHM_SOM_CFA],
+                     .kmz = Fz * p[SHM_SOM_CMA] * ag / M_PI,
+                     .pi_ag = M_PI / ag};
   /* r, u, alpha and the derivative series (taylor.h) dal[j] = j alpha[j],
    * dth[j] = j th[j]; T the tyre moment */
-  double r[MAXO], u[MAXO], al[MAXO], dal[MAXO], dth[MAXO], sn[MAXO], cs[MAXO], T[MAXO];
-  r[0] = x[Y] / sigma;
-  u[0] = 1.0 + r[0] * r[0];
-  const double inv_u0 = 1.0 / u[0], inv_sigma = 1.0 / sigma, inv_Iz = 1.0 / Iz;
-  al[0] = atan(r[0]);
-  dal[0] = dth[0] = 0.0;
-  const double alpha1 = (V * x[P] + (stick ? 0.0 : ea * x[W]) - Vs * x[Y]) / (sigma * u[0]);
-  const int lin_fy = inside(al[0], alpha1, p[SHM_SOM_DELTA]);
-  const int sin_mz = inside(al[0], alpha1, ag);
+  series_work w;
+  double *T = w.T;
+  w.r[0] = x[Y] / sigma;
+  w.u[0] = 1.0 + w.r[0] * w.r[0];
+  q.inv_u0 = 1.0 / w.u[0];
+  w.al[0] = atan(w.r[0]);
+  w.dal[0] = w.dth[0] = 0.0;
+  const double alpha1 = (V * x[P] + (stick ? 0.0 : q.ea * x[W]) - q.Vs * x[Y]) / (sigma * w.u[0]);
+  const int lin_fy = inside(w.al[0], alpha1, p[SHM_SOM_DELTA]);
+  const int sin_mz = inside(w.al[0], alpha1, ag);
   const int need_T = !stick || (gc && Md != 0.0);
-  const int need_alpha = need_T && (lin_fy || sin_mz);
-  const double kfy = Fz * e * p[SHM_SOM_CFA], kmz = Fz * p[SHM_SOM_CMA] * ag / M_PI;
-  const double th0 = M_PI * al[0] / ag, pi_ag = M_PI / ag;
-  sn[0] = sin_mz ? sin(th0) : 0.0;
-  cs[0] = sin_mz ? cos(th0) : 0.0;
-  T[0] = kmz * sn[0] - kfy * (lin_fy ? al[0] : copysign(p[SHM_SOM_DELTA], al[0]));
-  const double M5 = Md != 0.0 && !stick ? friction_moment(p, x, mode) : 0.0;
-  for (size_t k = 0;; k++) {
-    const double *ck = c + N * k;
-    if (k > 0 && need_alpha) { /* the k-th coefficients of alpha and T */
-      r[k] = ck[Y] * inv_sigma;
-      al[k] = shm_tay_atan(r, u, dal, k, inv_u0);
-      dal[k] = (double)k * al[k];
-      u[k] = shm_tay_sqr(r, k);
-      T[k] = lin_fy && need_T ? -kfy * al[k] : 0.0;
-      if (sin_mz && need_T) {
-        dth[k] = pi_ag * dal[k];
-        shm_tay_sincos(dth, sn, cs, k);
-        T[k] += kmz * sn[k];
-      }
-    } else if (k > 0) {
-      T[k] = 0.0;
-    }
-    if (k == order)
-      break;
-    double *cn = c + N * (k + 1);
-    const double inv = shm_tay_recip[k + 1];
-    if (stick) {
-      cn[P] = cn[W] = 0.0;
-      cn[Y] = (V * ck[P] - Vs * ck[Y]) * inv;
-      continue;
-    }
-    const double M = cpsi * ck[P] + cw * ck[W] + T[k] + (k == 0 ? M5 : 0.0);
-    cn[P] = ck[W] * inv;
-    cn[W] = M * inv_Iz * inv;
-    cn[Y] = (V * ck[P] + ea * ck[W] - Vs * ck[Y]) * inv;
+  q.T_last = stick && need_T;
+  const double th0 = M_PI * w.al[0] / ag;
+  w.sn[0] = sin_mz ? sin(th0) : 0.0;
+  w.cs[0] = sin_mz ? cos(th0) : 0.0;
+  T[0] = q.kmz * w.sn[0] - q.kfy * (lin_fy ? w.al[0] : copysign(p[SHM_SOM_DELTA], w.al[0]));
+  q.M5 = Md != 0.0 && !stick ? friction_moment(p, x, mode) : 0.0;
+  const int lin = need_T && lin_fy, sinm = need_T && sin_mz;
+  switch ((stick << 2) | (lin << 1) | sinm) {
+  case 0: series_loop(&q, &w, order, c, 0, 0, 0); break;
+  case 1: series_loop(&q, &w, order, c, 0, 1, 0); break;
+  case 2: series_loop(&q, &w, order, c, 1, 0, 0); break;
+  case 3: series_loop(&q, &w, order, c, 1, 1, 0); break;
+  default: series_loop(&q, &w, order, c, lin, sinm, 1); break; /* STICK: rare */
   }
   if (!gc)
     return 0;
@@ -255,7 +296,7 @@ static int somieski_taylor(double t, const double *x, const double *p, unsigned 
   for (size_t k = 0; k <= order; k++) {
     const double c0 = k == 0 ? 1.0 : 0.0;
     if (stick) {
-      const double Mo = cpsi * c[N * k + P] + T[k];
+      const double Mo = q.cpsi * c[N * k + P] + T[k];
       g4[k] = Mo - Md * c0;
       g5[k] = Mo + Md * c0;
     } else {
