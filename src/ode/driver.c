@@ -348,6 +348,25 @@ static double poly_at(const double *a, size_t N, double s, double *deriv) {
   return v;
 }
 
+/* poly_at at the ends of the SHM_ODE_SERIES_PIECES pieces of [0, h] at once:
+ * the Horner sums of the points are independent, and one at a time each
+ * waited on its own chain of dependent multiply-adds (the same operations
+ * as poly_at, so the same values). */
+static void poly_at_pieces(const double *a, size_t N, double h, double *v, double *d) {
+  enum { M = SHM_ODE_SERIES_PIECES };
+  double s[M];
+  for (int i = 0; i < M; i++) {
+    s[i] = h * (i + 1) / M;
+    v[i] = a[N];
+    d[i] = 0.0;
+  }
+  for (size_t j = N; j-- > 0;)
+    for (int i = 0; i < M; i++) {
+      d[i] = d[i] * s[i] + v[i];
+      v[i] = v[i] * s[i] + a[j];
+    }
+}
+
 /* The extremum of the polynomial in (sa, sb), where its derivative changes
  * sign from da to db: Illinois on the derivative, to 1e-6 of the interval. */
 static double poly_extremum(const double *a, size_t N, double sa, double da, double sb,
@@ -401,10 +420,11 @@ static void series_bracket(shm_ode *o, size_t k, const double *a, size_t N, doub
   if (masked || fabs(a[0]) <= B) {
     double s0 = 0, d0 = a[1];
     double v0 = masked ? (d0 > 0 ? DBL_MIN : -DBL_MIN) : a[0]; /* the side it leaves to */
+    double vp[SHM_ODE_SERIES_PIECES], dp[SHM_ODE_SERIES_PIECES];
+    poly_at_pieces(a, N, h, vp, dp);
     for (int i = 1; i <= SHM_ODE_SERIES_PIECES && !found && v0 != 0.0; i++) {
       const double s1 = h * i / SHM_ODE_SERIES_PIECES;
-      double d1;
-      const double v1 = poly_at(a, N, s1, &d1);
+      const double d1 = dp[i - 1], v1 = vp[i - 1];
       /* the point checked for a crossing: the piece's end, or its extremum
        * if the derivative changes sign in it, from heading towards zero */
       double sx = s1, vx = v1, dx = d1;
