@@ -6,7 +6,11 @@
  * Fy: linear saturation at delta; Mz: one sine arch, zero beyond alpha_g.
  * kappa = -0.15 a^2 cFa Fz (eq. 7) unless given.  The right-hand side is
  * continuous with kinks at |alpha| = delta and |alpha| = alpha_g: those are the
- * four switching surfaces, written in the slip angle (alpha -+ limit).
+ * four switching surfaces, written in y1 as y1 -+ sigma tan(limit) (alpha is
+ * increasing in y1: the same signs and zeros as alpha -+ limit, without an
+ * atan per evaluation; the Taylor series choose their branch by the same
+ * comparison, so that a step never starts on a branch its surface's sign
+ * contradicts).
  *
  * Dry friction (MODEL.md s. 6, somieski.h): M5 = -Md sign(psi_dot) adds to
  * the moments, with sticking handled exactly by the discrete modes slip+,
@@ -139,12 +143,13 @@ static int somieski_rhs(double t, const double *x, double *dx, const double *p, 
   return 0;
 }
 
-/* Inside a law's limit (the inner, linear or sine branch)? On the limit
- * itself, the side alpha is moving to (alpha1 = d alpha/dt): the series
- * must continue the law the solution follows next. */
-static int inside(double alpha, double alpha1, double limit) {
-  const double a = fabs(alpha);
-  return a < limit || (a == limit && alpha * alpha1 <= 0.0);
+/* Inside a law's limit (the inner, linear or sine branch), in y1 against
+ * its limit ylim = sigma tan(limit) as the switching functions compare? On
+ * the limit itself, the side y1 is moving to (y1d = dy1/dt): the series must
+ * continue the law the solution follows next. */
+static int inside(double y1, double y1d, double ylim) {
+  const double a = fabs(y1);
+  return a < ylim || (a == ylim && y1 * y1d <= 0.0);
 }
 
 /* tan(a) for the two tyre limits (slot 0: delta, 1: alpha_g), kept per
@@ -259,9 +264,10 @@ static int somieski_taylor(double t, const double *x, const double *p, unsigned 
   q.inv_u0 = 1.0 / w.u[0];
   w.al[0] = atan(w.r[0]);
   w.dal[0] = w.dth[0] = 0.0;
-  const double alpha1 = (V * x[P] + (stick ? 0.0 : q.ea * x[W]) - q.Vs * x[Y]) / (sigma * w.u[0]);
-  const int lin_fy = inside(w.al[0], alpha1, p[SHM_SOM_DELTA]);
-  const int sin_mz = inside(w.al[0], alpha1, ag);
+  const double y1d = V * x[P] + (stick ? 0.0 : q.ea * x[W]) - q.Vs * x[Y];
+  const double ytd = sigma * tan_of(p[SHM_SOM_DELTA], 0), ytg = sigma * tan_of(ag, 1);
+  const int lin_fy = inside(x[Y], y1d, ytd);
+  const int sin_mz = inside(x[Y], y1d, ytg);
   const int need_T = !stick || (gc && Md != 0.0);
   q.T_last = stick && need_T;
   const double th0 = M_PI * w.al[0] / ag;
@@ -280,7 +286,6 @@ static int somieski_taylor(double t, const double *x, const double *p, unsigned 
   if (!gc)
     return 0;
   const size_t L = order + 1;
-  const double ytd = sigma * tan_of(p[SHM_SOM_DELTA], 0), ytg = sigma * tan_of(ag, 1);
   gc[0] = c[Y] - ytd;
   gc[L] = c[Y] + ytd;
   gc[2 * L] = c[Y] - ytg;
@@ -349,17 +354,19 @@ static void somieski_output(double t, const double *x, const double *p, unsigned
   y[2] = p[SHM_SOM_FZ] * shm_somieski_aligning_moment(p, alpha);
 }
 
-/* In slip-angle space, alpha -+ limit: one atan for the four surfaces
- * (written in y1 they would need tan(delta) and tan(alpha_g) at every call;
- * the zero sets and signs are the same, atan being increasing). */
+/* The tyre surfaces in y1, y1 -+ sigma tan(limit) (the signs and zeros of
+ * alpha -+ limit, atan being increasing, with the tangents kept per thread:
+ * glibc's atan was ~10 % of the benchmark's integration time, measured,
+ * most of it here). */
 static void somieski_switching(double t, const double *x, const double *p, unsigned mode,
                                double *g) {
   (void)t;
-  const double alpha = atan(x[SHM_SOM_Y1] / p[SHM_SOM_SIGMA]);
-  g[0] = alpha - p[SHM_SOM_DELTA];
-  g[1] = alpha + p[SHM_SOM_DELTA];
-  g[2] = alpha - p[SHM_SOM_ALPHA_G];
-  g[3] = alpha + p[SHM_SOM_ALPHA_G];
+  const double y1 = x[SHM_SOM_Y1], sigma = p[SHM_SOM_SIGMA];
+  const double ytd = sigma * tan_of(p[SHM_SOM_DELTA], 0), ytg = sigma * tan_of(p[SHM_SOM_ALPHA_G], 1);
+  g[0] = y1 - ytd;
+  g[1] = y1 + ytd;
+  g[2] = y1 - ytg;
+  g[3] = y1 + ytg;
   const double Md = p[SHM_SOM_MD];
   if (Md == 0.0) {
     g[SW_FRICTION] = g[SW_FRICTION_NEG] = 1.0;
