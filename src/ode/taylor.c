@@ -168,33 +168,45 @@ static double switching_step(const tay_ws *w, double h_x) {
   return h;
 }
 
-/* The series of the last step at s = t - t_prev, into x: Horner on all
- * components at once, order by order (interpolation is most of this
- * method's work: output samples, surface checks and roots). The n = 3 case
- * (somieski) keeps its three sums in registers: callgrind counted 2.6 M
- * instructions for the benchmark's 9 500 sums done a component at a time
- * on a transposed copy, plus 1.3 M for the copy, against ~1.3 M this way
- * (the same operations in the same order: the sums are bit-identical). */
+/* The series of the last step at s = t - t_prev, into x (interpolation is
+ * most of this method's work: output samples, surface checks and roots).
+ * Each component as E(s^2) + s O(s^2), its even and odd coefficients by
+ * Horner in s^2: one Horner sum in s is a chain of N dependent
+ * multiply-adds, and these sums were bound by its latency; two chains of
+ * half the length, for all components at once, took half the time (perf
+ * samples of this function in bench_sim: 1893 -> 982, the whole run -4 %).
+ * The n = 3 case (somieski) keeps its sums in registers. */
 static void sum_series(const tay_ws *w, double s, double *restrict x) {
   const size_t n = w->n, N = w->order;
   const double *restrict c = w->c;
+  const double s2 = s * s;
+  const size_t ke = N & ~(size_t)1, kodd = (N & 1) ? N : N - 1; /* the highest even, odd orders */
   if (n == 3) {
-    double a0 = c[3 * N], a1 = c[3 * N + 1], a2 = c[3 * N + 2];
-    for (size_t k = N; k-- > 0;) {
-      a0 = a0 * s + c[3 * k];
-      a1 = a1 * s + c[3 * k + 1];
-      a2 = a2 * s + c[3 * k + 2];
+    double e0 = c[3 * ke], e1 = c[3 * ke + 1], e2 = c[3 * ke + 2];
+    double o0 = c[3 * kodd], o1 = c[3 * kodd + 1], o2 = c[3 * kodd + 2];
+    for (size_t k = ke; k >= 2; k -= 2) {
+      e0 = e0 * s2 + c[3 * (k - 2)];
+      e1 = e1 * s2 + c[3 * (k - 2) + 1];
+      e2 = e2 * s2 + c[3 * (k - 2) + 2];
     }
-    x[0] = a0;
-    x[1] = a1;
-    x[2] = a2;
+    for (size_t k = kodd; k >= 3; k -= 2) {
+      o0 = o0 * s2 + c[3 * (k - 2)];
+      o1 = o1 * s2 + c[3 * (k - 2) + 1];
+      o2 = o2 * s2 + c[3 * (k - 2) + 2];
+    }
+    x[0] = e0 + s * o0;
+    x[1] = e1 + s * o1;
+    x[2] = e2 + s * o2;
     return;
   }
-  for (size_t i = 0; i < n; i++)
-    x[i] = c[N * n + i];
-  for (size_t k = N; k-- > 0;)
-    for (size_t i = 0; i < n; i++)
-      x[i] = x[i] * s + c[k * n + i];
+  for (size_t i = 0; i < n; i++) {
+    double e = c[ke * n + i], o = c[kodd * n + i];
+    for (size_t k = ke; k >= 2; k -= 2)
+      e = e * s2 + c[(k - 2) * n + i];
+    for (size_t k = kodd; k >= 3; k -= 2)
+      o = o * s2 + c[(k - 2) * n + i];
+    x[i] = e + s * o;
+  }
 }
 
 static shm_status tay_step(void *ws, double t_limit, char *msg, size_t len) {
