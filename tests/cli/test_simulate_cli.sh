@@ -53,6 +53,20 @@ expect_contains "$TMP/stderr" "steps taken without reaching" "failure reason"
 expect_contains "$TMP/stderr" "at t = " "failure time"
 expect_no_file "$TMP/f.csv" "integrator gives up"
 
+# Output files. An existing file is replaced by the complete new one only
+# (a failed run leaves it as it was), and no temporary is left behind.
+expect_status 0 "first write" -- "$SHIMMY" simulate --set k=-100 --t-end 0.1 --out "$TMP/r.csv"
+cp "$TMP/r.csv" "$TMP/r0.csv"
+expect_status 1 "failed run over an existing file" -- "$SHIMMY" simulate --init psi=0.01 --dt 0.5 --max-steps 5 --out "$TMP/r.csv"
+if cmp -s "$TMP/r.csv" "$TMP/r0.csv"; then ok; else bad "a failed run changed the existing output"; fi
+expect_status 0 "rewrite" -- "$SHIMMY" simulate --set k=-100 --t-end 0.2 --out "$TMP/r.csv"
+if [ "$(grep -vc '^#' "$TMP/r.csv")" -eq 202 ]; then ok; else bad "the existing output was not replaced"; fi
+if ls "$TMP"/r.csv.tmp* >/dev/null 2>&1; then bad "temporary output left behind"; else ok; fi
+# A path that is not a regular file is written to, not replaced.
+expect_status 0 "output to /dev/null" -- "$SHIMMY" simulate --t-end 0.1 --out /dev/null
+if [ -c /dev/null ]; then ok; else bad "/dev/null is no longer a character device"; fi
+expect_error "is a folder" "output path is a folder" -- "$SHIMMY" simulate --t-end 0.1 --out "$TMP"
+
 # Bad input.
 expect_error "has no state 'phi'" "unknown state" -- "$SHIMMY" simulate --init phi=0.1 --out "$TMP/x.csv"
 expect_no_file "$TMP/x.csv" "unknown state"
