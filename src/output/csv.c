@@ -22,6 +22,7 @@ struct shm_csv {
   FILE *out;
   int to_stdout;
   int fields; /* fields written in the current row */
+  int write_errno; /* the first failed write() to the file, or 0 */
   size_t len; /* bytes waiting in buf */
   char buf[CSV_BUF];
 };
@@ -138,6 +139,7 @@ shm_csv *shm_csv_open(const char *path, shm_error *err) {
     csv->out = NULL;
     csv->to_stdout = 0;
     csv->fields = 0;
+    csv->write_errno = 0;
     csv->len = 0;
     csv->af.f = NULL;
     csv->af.tmp[0] = '\0';
@@ -159,10 +161,28 @@ shm_csv *shm_csv_open(const char *path, shm_error *err) {
   return csv;
 }
 
-/* Hand the bytes waiting in buf to stdio. */
+/* Hand the bytes waiting in buf on: to stdio for standard output (which
+ * buffers it as it would any output); to a file in one write(), after what
+ * stdio holds of it (the comments). Through stdio's 4 KiB buffer a block
+ * took two write() calls (4 KiB, then 12 KiB): 61 for the benchmark's CSV
+ * instead of 16. */
 static void spill(shm_csv *csv) {
-  if (csv->len)
+  if (!csv->len)
+    return;
+  if (csv->to_stdout) {
     fwrite(csv->buf, 1, csv->len, csv->out);
+  } else if (fflush(csv->out) != 0) {
+    csv->write_errno = errno ? errno : EIO;
+  } else {
+    const int fd = fileno(csv->out);
+    for (size_t done = 0; done < csv->len && !csv->write_errno;) {
+      const ssize_t w = write(fd, csv->buf + done, csv->len - done);
+      if (w > 0)
+        done += (size_t)w;
+      else if (w < 0 && errno != EINTR)
+        csv->write_errno = errno;
+    }
+  }
   csv->len = 0;
 }
 
@@ -272,6 +292,10 @@ shm_status shm_csv_close(shm_csv *csv, shm_error *err) {
   if (csv->to_stdout) {
     if (fflush(stdout) != 0 || ferror(stdout))
       st = shm_error_set(err, SHM_EIO, "standard output: write error");
+  } else if (csv->write_errno) {
+    shm_atomic_discard(&csv->af);
+    st = shm_error_set(err, SHM_EIO, "%s: write error (%s)", csv->af.path,
+                       strerror(csv->write_errno));
   } else {
     st = shm_atomic_commit(&csv->af, err);
   }

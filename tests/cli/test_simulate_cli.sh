@@ -66,6 +66,10 @@ if ls "$TMP"/r.csv.tmp* >/dev/null 2>&1; then bad "temporary output left behind"
 expect_status 0 "output to /dev/null" -- "$SHIMMY" simulate --t-end 0.1 --out /dev/null
 if [ -c /dev/null ]; then ok; else bad "/dev/null is no longer a character device"; fi
 expect_error "is a folder" "output path is a folder" -- "$SHIMMY" simulate --t-end 0.1 --out "$TMP"
+if [ -c /dev/full ]; then # a failed write is reported, not ignored
+  expect_status 1 "write error" -- "$SHIMMY" simulate --t-end 0.1 --out /dev/full
+  expect_contains "$TMP/stderr" "write error" "write error reported"
+fi
 
 # Bad input.
 expect_error "has no state 'phi'" "unknown state" -- "$SHIMMY" simulate --init phi=0.1 --out "$TMP/x.csv"
