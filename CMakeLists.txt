@@ -80,12 +80,19 @@ if(SHIMMY_STATIC_DEPS)
                           "-DSHIMMY_STATIC_DEPS=OFF)")
     endif()
   endforeach()
-  target_include_directories(libshimmy SYSTEM PUBLIC ${LAPACKE_INCLUDE_DIRS} ${INIH_INCLUDE_DIRS})
+  # SUNDIALS' archives by path: its exported sunlinsoldense_static target
+  # names the *shared* sunmatrixdense in its interface (SUNDIALS 6.4 as
+  # Debian ships it), which a -static link (SHIMMY_STATIC_EXE) refuses.
+  set(_shm_sundials_paths "")
+  foreach(c cvode nvecserial sunlinsoldense sunmatrixdense)
+    list(APPEND _shm_sundials_paths $<TARGET_FILE:SUNDIALS::${c}_static>)
+  endforeach()
+  get_target_property(_shm_sundials_inc SUNDIALS::cvode_static INTERFACE_INCLUDE_DIRECTORIES)
+  target_include_directories(libshimmy SYSTEM PUBLIC ${LAPACKE_INCLUDE_DIRS} ${INIH_INCLUDE_DIRS}
+                             ${_shm_sundials_inc})
   target_link_libraries(libshimmy PUBLIC
     ${_shm_static_paths} ${SHIMMY_GFORTRAN_A} ${SHIMMY_QUADMATH_A} ${CMAKE_DL_LIBS}
-    SUNDIALS::cvode_static SUNDIALS::nvecserial_static SUNDIALS::sunlinsoldense_static
-    SUNDIALS::sunmatrixdense_static
-    Threads::Threads m -static-libstdc++ -static-libgcc)
+    ${_shm_sundials_paths} Threads::Threads m -static-libstdc++ -static-libgcc)
 else()
   target_link_libraries(libshimmy PUBLIC
     PkgConfig::LAPACKE PkgConfig::INIH ${CMAKE_DL_LIBS}
