@@ -36,8 +36,16 @@ _Static_assert(sizeof(PLFLT) == sizeof(double), "PLplot must be built with PLFLT
  * and only used under it. The library is $SHIMMY_PLPLOT_LIB if set, else the
  * soname found at build time (SHIMMY_PLPLOT_SONAME), else that soname in the
  * folder PLplot was found in at build time (SHIMMY_PLPLOT_DIR). It is never
- * closed (PLplot's drivers, loaded by it, stay mapped as well). */
+ * closed (PLplot's drivers, loaded by it, stay mapped as well).
+ *
+ * SHIMMY_NO_PLPLOT (the copy of this file linked into the static `shimmy`,
+ * CMakeLists.txt): no dlopen at all, since a static glibc cannot safely load
+ * a shared library; that program hands every run that draws to its dynamic
+ * twin before it starts (src/cli/twin.c), so pl_load only has to refuse,
+ * with the reason, if a figure is reached anyway. */
+#ifndef SHIMMY_NO_PLPLOT
 #include <dlfcn.h>
+#endif
 
 #ifndef SHIMMY_PLPLOT_SONAME
 #define SHIMMY_PLPLOT_SONAME "libplplot.so.17"
@@ -92,6 +100,16 @@ _Static_assert(sizeof(void *) == sizeof(void (*)(void)), "dlsym: data and functi
 
 /* Opens PLplot and fills pl_api (under plot_lock). Returns SHM_OK, or
  * SHM_EIO with the library tried and the loader's reason in err. */
+#ifdef SHIMMY_NO_PLPLOT
+static shm_status pl_load(const char *path, shm_error *err) {
+  (void)pl_loaded;
+  return shm_error_set(err, SHM_EIO,
+                       "shm_plot_finish: %s: this static executable cannot draw figures "
+                       "(PLplot is a shared library, which it cannot load); the dynamic build "
+                       "(shimmy-plot) draws them",
+                       path);
+}
+#else
 static shm_status pl_load(const char *path, shm_error *err) {
   if (pl_loaded) return SHM_OK;
   const char *env = getenv("SHIMMY_PLPLOT_LIB");
@@ -128,6 +146,7 @@ static shm_status pl_load(const char *path, shm_error *err) {
   pl_loaded = 1;
   return SHM_OK;
 }
+#endif
 
 /* From here on, the PLplot calls below go through the table. */
 #define c_pladv (pl_api.c_pladv)
