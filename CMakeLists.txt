@@ -101,35 +101,143 @@ else()
 endif()
 
 # The command-line tool: a thin client of the public API. Its sweeps run in
-# parallel with OpenMP (the library itself has no threads). With GCC,
-# SHIMMY_LAZY_OPENMP (default ON) compiles the pragmas but does not link
-# libgomp: src/cli/omp_lazy.c opens it at the first parallel loop, so the
-# commands without one do not pay its loading (~0.4 ms and ~10 page faults
-# a process, measured). OFF, or another compiler: linked as usual.
+# parallel with OpenMP (the library itself has no threads). Its sources are
+# compiled once (shimmy_cli) and linked into one or two executables:
+#
+# SHIMMY_STATIC_EXE (default ON): `shimmy` is a fully static executable
+# (-static: no dynamic loader, no shared object to map and relocate; glibc,
+# libm, libgomp, LAPACK with gfortran's runtime, SUNDIALS, libstdc++ all
+# linked in), which measured ~1.3 ms less process start than the dynamic
+# one (docs/benchmarks.md, "Static executable"). It has no PLplot: PLplot
+# exists only as shared libraries, and a static glibc cannot dlopen them
+# safely, so its copy of src/output/plot.c is compiled without dlopen
+# (SHIMMY_NO_PLPLOT). A run that draws a figure (--plot, or `report`) is
+# handed, before anything is computed or written, to `shimmy-plot` beside it
+# (or $SHIMMY_PLOT_EXE, or libexec/shimmy/shimmy-plot when installed): the
+# dynamic build of the same sources, exactly as the single tool is built
+# with OFF (src/cli/twin.c). Needs GCC with glibc's and gcc's static
+# archives (libc.a, libgomp.a) and SHIMMY_STATIC_DEPS. Under SHIMMY_SANITIZE
+# (the sanitizers need the dynamic loader) it is off by itself.
+# OFF: one dynamic `shimmy`, which draws figures itself.
+#
+# The dynamic tool: with GCC, SHIMMY_LAZY_OPENMP (default ON) compiles the
+# pragmas but does not link libgomp: src/cli/omp_lazy.c opens it at the
+# first parallel loop, so the commands without one do not pay its loading
+# (~0.4 ms and ~10 page faults a process, measured). OFF, or another
+# compiler: linked as usual. (The static `shimmy` links libgomp.a: it is
+# there from the start, at no loading cost.)
 file(GLOB SHIMMY_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.c src/cli/report/*.c)
+list(FILTER SHIMMY_CLI_SOURCES EXCLUDE REGEX "/src/cli/(main|omp_lazy|twin)\\.c$")
+add_library(shimmy_cli OBJECT ${SHIMMY_CLI_SOURCES})
+target_compile_options(shimmy_cli PRIVATE ${SHIMMY_WARNINGS} ${OpenMP_C_FLAGS})
+target_link_libraries(shimmy_cli PRIVATE libshimmy) # its headers
+
+option(SHIMMY_STATIC_EXE "Build shimmy as a static executable, with shimmy-plot for figures" ON)
 option(SHIMMY_LAZY_OPENMP "Load libgomp at the first parallel loop (GCC)" ON)
-if(NOT SHIMMY_LAZY_OPENMP OR NOT CMAKE_C_COMPILER_ID STREQUAL "GNU")
-  list(FILTER SHIMMY_CLI_SOURCES EXCLUDE REGEX "/src/cli/omp_lazy\\.c$")
+set(_shm_static_exe ${SHIMMY_STATIC_EXE})
+if(_shm_static_exe)
+  if(SHIMMY_SANITIZE)
+    set(_shm_why "the sanitizers need the dynamic loader")
+  elseif(NOT CMAKE_C_COMPILER_ID STREQUAL "GNU")
+    set(_shm_why "it is set up for GCC")
+  elseif(NOT SHIMMY_STATIC_DEPS)
+    set(_shm_why "it needs SHIMMY_STATIC_DEPS")
+  endif()
+  if(DEFINED _shm_why)
+    message(STATUS "SHIMMY_STATIC_EXE: off, ${_shm_why}: one dynamic shimmy")
+    set(_shm_static_exe OFF)
+  endif()
 endif()
-add_executable(shimmy ${SHIMMY_CLI_SOURCES})
-target_compile_options(shimmy PRIVATE ${SHIMMY_WARNINGS})
-target_compile_definitions(shimmy PRIVATE SHIMMY_VERSION="${PROJECT_VERSION}")
-target_link_libraries(shimmy PRIVATE libshimmy)
-# SHIMMY_NO_PIE (default ON): a position-dependent executable. A PIE has its
+set(SHIMMY_STATIC_TOOL ${_shm_static_exe}) # for tests/: shimmy is static, shimmy-plot its twin
+
+# SHIMMY_NO_PIE (default ON): position-dependent executables. A PIE has its
 # ~1200 pointers in tables (models, parameters, commands, options...) patched
 # by the loader at each start, in pages that become private copies: 5 page
 # faults and ~0.15 ms of the 2.6 ms that `shimmy models` takes here. The
 # cost: the executable itself (not the libraries) always loads at the same
-# address. OFF: the toolchain's default (PIE).
+# address. OFF: the toolchain's default (PIE). (The static `shimmy` is
+# position-dependent either way.)
 option(SHIMMY_NO_PIE "Link the tool as a position-dependent executable" ON)
+
+# The dynamic tool: `shimmy`, or with SHIMMY_STATIC_EXE its twin `shimmy-plot`.
+if(_shm_static_exe)
+  set(_shm_dynamic_name shimmy-plot)
+else()
+  set(_shm_dynamic_name shimmy)
+endif()
+add_executable(${_shm_dynamic_name} src/cli/main.c)
+target_compile_options(${_shm_dynamic_name} PRIVATE ${SHIMMY_WARNINGS})
+target_link_libraries(${_shm_dynamic_name} PRIVATE shimmy_cli libshimmy)
 if(SHIMMY_NO_PIE)
-  target_link_options(shimmy PRIVATE -no-pie)
+  target_link_options(${_shm_dynamic_name} PRIVATE -no-pie)
 endif()
 if(SHIMMY_LAZY_OPENMP AND CMAKE_C_COMPILER_ID STREQUAL "GNU")
-  target_compile_options(shimmy PRIVATE ${OpenMP_C_FLAGS})
-  target_link_libraries(shimmy PRIVATE ${CMAKE_DL_LIBS})
+  target_sources(${_shm_dynamic_name} PRIVATE src/cli/omp_lazy.c)
+  target_link_libraries(${_shm_dynamic_name} PRIVATE ${CMAKE_DL_LIBS})
 else()
-  target_link_libraries(shimmy PRIVATE OpenMP::OpenMP_C)
+  target_link_libraries(${_shm_dynamic_name} PRIVATE OpenMP::OpenMP_C)
+endif()
+
+include(GNUInstallDirs)
+if(_shm_static_exe)
+  foreach(a libgomp.a libc.a libgcc_eh.a libgcc.a)
+    execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=${a}
+                    OUTPUT_VARIABLE _shm_a OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(NOT IS_ABSOLUTE "${_shm_a}" OR NOT EXISTS "${_shm_a}")
+      message(FATAL_ERROR "${a} not found: the static shimmy needs it (glibc's libc6-dev, "
+                          "gcc's libgcc-N-dev; or configure with -DSHIMMY_STATIC_EXE=OFF)")
+    endif()
+    string(MAKE_C_IDENTIFIER "${a}" _shm_id)
+    set(SHIMMY_${_shm_id} ${_shm_a})
+  endforeach()
+  # Threads in a static glibc >= 2.34: pthread_* live in libc.a itself
+  # (libpthread.a is an empty stub, so the old --whole-archive -lpthread does
+  # nothing). gcc's thread layer (gthr-posix.h) in libgfortran and libgcc_eh
+  # refers to pthread_mutex_destroy & co. *weakly* and takes threads as
+  # present when __pthread_key_create is linked, which it is (libgomp, libc).
+  # A weak reference does not pull a member out of an archive, so nothing
+  # defined the functions only libgfortran used: pthread_mutex_destroy was
+  # address 0, called by libgfortran's close_units at exit, in every
+  # process: the crash at exit. Every pthread function those archives name
+  # weakly is therefore made undefined here, so that libc.a supplies it.
+  set(_shm_force_pthread "")
+  foreach(a ${SHIMMY_GFORTRAN_A} ${SHIMMY_libgcc_eh_a} ${SHIMMY_libgcc_a})
+    execute_process(COMMAND ${CMAKE_NM} ${a} OUTPUT_VARIABLE _shm_nm ERROR_QUIET)
+    string(REGEX MATCHALL "[ \t]w (__)?pthread_[A-Za-z0-9_]+" _shm_weak "${_shm_nm}")
+    foreach(w ${_shm_weak})
+      string(REGEX REPLACE "^[ \t]w " "" w "${w}")
+      list(APPEND _shm_force_pthread "-Wl,--undefined=${w}")
+    endforeach()
+  endforeach()
+  list(REMOVE_DUPLICATES _shm_force_pthread)
+  if(NOT _shm_force_pthread MATCHES "pthread_mutex_destroy")
+    message(FATAL_ERROR "found no weak pthread references in ${SHIMMY_GFORTRAN_A} "
+                        "(${CMAKE_NM}): the static shimmy would crash at exit")
+  endif()
+  # plot.c without dlopen, linked ahead of libshimmy so that the archive's
+  # own plot.c.o (with dlopen) is never pulled in (it would clash).
+  add_library(shimmy_plot_off OBJECT src/output/plot.c)
+  target_compile_definitions(shimmy_plot_off PRIVATE SHIMMY_NO_PLPLOT)
+  target_compile_options(shimmy_plot_off PRIVATE ${SHIMMY_WARNINGS})
+  target_include_directories(shimmy_plot_off PRIVATE include)
+  target_include_directories(shimmy_plot_off SYSTEM PRIVATE ${PLPLOT_INCLUDE_DIRS})
+
+  add_executable(shimmy src/cli/main.c src/cli/twin.c)
+  target_compile_options(shimmy PRIVATE ${SHIMMY_WARNINGS})
+  # The twin, as installed (below), relative to the folder of bin/shimmy.
+  file(RELATIVE_PATH _shm_twin_rel "${CMAKE_INSTALL_FULL_BINDIR}"
+       "${CMAKE_INSTALL_FULL_LIBEXECDIR}/shimmy/shimmy-plot")
+  target_compile_definitions(shimmy PRIVATE SHIMMY_STATIC_TOOL SHIMMY_PLOT_TWIN="shimmy-plot"
+                             SHIMMY_PLOT_TWIN_REL="${_shm_twin_rel}")
+  target_link_libraries(shimmy PRIVATE shimmy_cli shimmy_plot_off libshimmy ${SHIMMY_libgomp_a})
+  set(SHIMMY_STATIC_LINK_OPTIONS ${_shm_force_pthread}) # for tests/
+  target_link_options(shimmy PRIVATE -static -no-pie ${SHIMMY_STATIC_LINK_OPTIONS})
+  # Built whenever shimmy is: figures need it.
+  add_dependencies(shimmy shimmy-plot)
+  install(TARGETS shimmy RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(TARGETS shimmy-plot RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/shimmy)
+else()
+  install(TARGETS shimmy RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
 enable_testing()
