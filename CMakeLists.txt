@@ -107,8 +107,9 @@ endif()
 # SHIMMY_STATIC_EXE (default ON): `shimmy` is a fully static executable
 # (-static: no dynamic loader, no shared object to map and relocate; glibc,
 # libm, libgomp, LAPACK with gfortran's runtime, SUNDIALS, libstdc++ all
-# linked in), which measured ~1.3 ms less process start than the dynamic
-# one (docs/benchmarks.md, "Static executable"). It has no PLplot: PLplot
+# linked in): measured ~0.7 ms (`--version`) to ~1.3 ms (the simulation
+# benchmark) and ~35 page faults less a process than the dynamic one
+# (docs/benchmarks.md, "Static executable"). It has no PLplot: PLplot
 # exists only as shared libraries, and a static glibc cannot dlopen them
 # safely, so its copy of src/output/plot.c is compiled without dlopen
 # (SHIMMY_NO_PLPLOT). A run that draws a figure (--plot, or `report`) is
@@ -124,8 +125,9 @@ endif()
 # pragmas but does not link libgomp: src/cli/omp_lazy.c opens it at the
 # first parallel loop, so the commands without one do not pay its loading
 # (~0.4 ms and ~10 page faults a process, measured). OFF, or another
-# compiler: linked as usual. (The static `shimmy` links libgomp.a: it is
-# there from the start, at no loading cost.)
+# compiler: linked as usual. (The static `shimmy` links libgomp.a: nothing
+# to load, only its initialisation runs in every process: a read of
+# /sys/devices/system/cpu/possible and sched_getaffinity.)
 file(GLOB SHIMMY_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.c src/cli/report/*.c)
 list(FILTER SHIMMY_CLI_SOURCES EXCLUDE REGEX "/src/cli/(main|omp_lazy|twin)\\.c$")
 add_library(shimmy_cli OBJECT ${SHIMMY_CLI_SOURCES})
@@ -230,6 +232,13 @@ if(_shm_static_exe)
   target_compile_definitions(shimmy PRIVATE SHIMMY_STATIC_TOOL SHIMMY_PLOT_TWIN="shimmy-plot"
                              SHIMMY_PLOT_TWIN_REL="${_shm_twin_rel}")
   target_link_libraries(shimmy PRIVATE shimmy_cli shimmy_plot_off libshimmy ${SHIMMY_libgomp_a})
+  # The link warns once: "Using 'dlopen' in statically linked applications"
+  # from libgomp.a(target.o), its loader of offloading plugins
+  # (gomp_target_init), linked because the loop code refers to the task code
+  # and that to target.o. It runs only for OpenMP device constructs and
+  # device queries, which shimmy has none of (checked: not reached by the
+  # sweeps, with OMP_DISPLAY_ENV=verbose or OMP_TARGET_OFFLOAD=mandatory).
+  # No other static-glibc warning (getpwnam, NSS, iconv...) comes up.
   set(SHIMMY_STATIC_LINK_OPTIONS ${_shm_force_pthread}) # for tests/
   target_link_options(shimmy PRIVATE -static -no-pie ${SHIMMY_STATIC_LINK_OPTIONS})
   # Built whenever shimmy is: figures need it.
