@@ -93,8 +93,9 @@ void cli_apply_threads(const cli_common *common);
  * draws): the static shimmy hands such runs to its dynamic twin. */
 int cli_draws_figures(const cli_command *cmd, const cli_common *common);
 /* The static shimmy only (src/cli/twin.c): execv the dynamic twin with the
- * same arguments; returns only on failure, with the message printed and
- * CLI_USAGE (nothing has been written). */
+ * same arguments; returns only on failure, with the message printed, and
+ * CLI_USAGE (CLI_FAIL if the environment cannot be set); nothing has been
+ * written. */
 int cli_exec_twin(char **argv);
 
 /* Integrator options shared by commands that simulate: --method, --rtol,
