@@ -336,22 +336,32 @@ static void accept(shm_ode *o, double t_end, const double *x_end) {
  * examined (series_bracket). */
 #define SHM_ODE_SERIES_PIECES 4
 
-/* The polynomial a[0..N] and its derivative at s, in one Horner pass. */
+/* The polynomial a[0..N] (N >= 1) and its derivative at s, as
+ * E(z) + s O(z) with z = s^2, E and O its even and odd coefficients by
+ * Horner in z with their derivatives alongside (v' = 2s E'(z) + O(z) +
+ * 2z O'(z)): two independent chains of half the length. One Horner pass in
+ * s was a single chain of dependent multiply-adds, and the Newton steps for
+ * the roots waited on it (perf: a quarter of the driver's time). */
 static double poly_at(const double *a, size_t N, double s, double *deriv) {
-  double v = a[N], d = 0.0;
-#pragma GCC unroll 4
-  for (size_t j = N; j-- > 0;) {
-    d = d * s + v;
-    v = v * s + a[j];
+  const double z = s * s;
+  const size_t ke = N & ~(size_t)1, ko = (N & 1) ? N : N - 1; /* the highest even, odd orders */
+  double e = a[ke], de = 0.0, o = a[ko], dd = 0.0;
+  for (size_t k = ke; k >= 2; k -= 2) {
+    de = de * z + e;
+    e = e * z + a[k - 2];
   }
-  *deriv = d;
-  return v;
+  for (size_t k = ko; k >= 3; k -= 2) {
+    dd = dd * z + o;
+    o = o * z + a[k - 2];
+  }
+  *deriv = 2.0 * s * de + o + 2.0 * z * dd;
+  return e + s * o;
 }
 
-/* poly_at at the ends of the SHM_ODE_SERIES_PIECES pieces of [0, h] at once:
- * the Horner sums of the points are independent, and one at a time each
- * waited on its own chain of dependent multiply-adds (the same operations
- * as poly_at, so the same values). */
+/* The polynomial and its derivative at the ends of the
+ * SHM_ODE_SERIES_PIECES pieces of [0, h] at once, by Horner in s: the sums
+ * of the points are independent (one point at a time, each waited on its
+ * own chain of dependent multiply-adds). */
 static void poly_at_pieces(const double *a, size_t N, double h, double *v, double *d) {
   enum { M = SHM_ODE_SERIES_PIECES };
   double s[M];
