@@ -164,7 +164,8 @@ static double tan_of(double a, int slot) {
 }
 
 /* The series of the solution and of the tyre moment in one region of the
- * tyre laws and one friction mode (somieski_taylor): the loop is compiled
+ * tyre laws and one friction mode (somieski_taylor; used in STICK, the other
+ * modes have free_series below): the loop is compiled
  * once for each combination of the flags, which are constants in each copy
  * (lin: Fy linear in alpha, sinm: Mz on its sine, stick; alpha's series is
  * needed if lin or sinm). A copy without branches on them in the loop cost
@@ -214,6 +215,58 @@ series_loop(const series_consts *q, series_work *w, size_t order, double *c, con
     cn[P] = ck[W] * inv;
     cn[W] = M * q->inv_Iz * inv;
     cn[Y] = (q->V * ck[P] + q->ea * ck[W] - q->Vs * ck[Y]) * inv;
+  }
+}
+
+/* series_loop outside STICK, with each new coefficient written as the part
+ * from the older coefficients plus multiples of the newest ones (for
+ * k >= 2: atan's term dal[k-1] u[1], the sine's dth[1] cs[k-1] and
+ * dth[k] cs[0] / k = pi/alpha_g cs[0] alpha[k], the state's newest
+ * psi_dot), the same sums in another order. The recurrences are a chain
+ * through every order (alpha[k] -> T[k] -> psi_dot[k+1] -> y1[k+2] ->
+ * alpha[k+2], and alpha[k-1] -> alpha[k] in atan's sum), and in series_loop
+ * each link waited on a whole sum and its scaling (by count of the
+ * latencies, ~50 cycles an order against ~20 this way). Measured: bench_sim's
+ * integration 2.07 -> 1.95 ms (-6 %), the same accuracy. */
+static inline __attribute__((always_inline)) void
+free_series(const series_consts *q, series_work *w, size_t order, double *c, const int lin,
+            const int sinm) {
+  enum { P = SHM_SOM_PSI, W = SHM_SOM_PSI_DOT, Y = SHM_SOM_Y1, N = SHM_SOM_NSTATES };
+  double *restrict r = w->r, *restrict u = w->u, *restrict al = w->al, *restrict dal = w->dal;
+  double *restrict dth = w->dth, *restrict sn = w->sn, *restrict cs = w->cs;
+  const double pcs0 = q->pi_ag * cs[0], psn0 = q->pi_ag * sn[0];
+  for (size_t k = 0; k < order; k++) {
+    const double *ck = c + N * k;
+    double Tk = k == 0 ? w->T[0] : 0.0; /* T's k-th coefficient */
+    if (k > 0 && (lin || sinm)) { /* the k-th coefficients of alpha and T */
+      r[k] = ck[Y] * q->inv_sigma;
+      const double g = shm_tay_recip[k] * q->inv_u0, kd = (double)k;
+      double a = (kd * g) * r[k];
+      if (k >= 2)
+        a = (a - g * shm_tay_dot(dal, u, 1, k - 1, k)) - ((kd - 1.0) * u[1] * g) * al[k - 1];
+      al[k] = a;
+      dal[k] = kd * a;
+      u[k] = shm_tay_sqr(r, k);
+      if (lin)
+        Tk = -q->kfy * a;
+      if (sinm) {
+        dth[k] = (q->pi_ag * kd) * a;
+        double sk = pcs0 * a, ck2 = psn0 * a;
+        if (k >= 2) {
+          const double rk = shm_tay_recip[k], d1 = rk * dth[1];
+          sk = (rk * shm_tay_dot(dth, cs, 2, k, k) + d1 * cs[k - 1]) + sk;
+          ck2 = (rk * shm_tay_dot(dth, sn, 2, k, k) + d1 * sn[k - 1]) + ck2;
+        }
+        sn[k] = sk;
+        cs[k] = -ck2;
+        Tk = lin ? Tk + q->kmz * sk : q->kmz * sk;
+      }
+    }
+    double *cn = c + N * (k + 1);
+    const double inv = shm_tay_recip[k + 1];
+    cn[P] = ck[W] * inv;
+    cn[Y] = ((q->V * inv) * ck[P] - (q->Vs * inv) * ck[Y]) + (q->ea * inv) * ck[W];
+    cn[W] = ((q->cpsi * ck[P] + q->cw * ck[W]) + (k == 0 ? Tk + q->M5 : Tk)) * (q->inv_Iz * inv);
   }
 }
 
@@ -277,10 +330,10 @@ static int somieski_taylor(double t, const double *x, const double *p, unsigned 
   q.M5 = Md != 0.0 && !stick ? friction_moment(p, x, mode) : 0.0;
   const int lin = need_T && lin_fy, sinm = need_T && sin_mz;
   switch ((stick << 2) | (lin << 1) | sinm) {
-  case 0: series_loop(&q, &w, order, c, 0, 0, 0); break;
-  case 1: series_loop(&q, &w, order, c, 0, 1, 0); break;
-  case 2: series_loop(&q, &w, order, c, 1, 0, 0); break;
-  case 3: series_loop(&q, &w, order, c, 1, 1, 0); break;
+  case 0: free_series(&q, &w, order, c, 0, 0); break;
+  case 1: free_series(&q, &w, order, c, 0, 1); break;
+  case 2: free_series(&q, &w, order, c, 1, 0); break;
+  case 3: free_series(&q, &w, order, c, 1, 1); break;
   default: series_loop(&q, &w, order, c, lin, sinm, 1); break; /* STICK: rare */
   }
   if (!gc)
