@@ -130,20 +130,28 @@ static shm_status tay_reset(void *ws, double t, const double *x, int keep_h, cha
   return SHM_OK;
 }
 
-/* The scaled size C_k of coefficient k (see the header). */
-static double scaled(const tay_ws *w, size_t k) {
-  const double *ck = w->c + k * w->n;
-  double m = 0.0;
-  for (size_t i = 0; i < w->n; i++)
-    m = fmax(m, fabs(ck[i]) / (w->atol + w->rtol * fabs(w->c[i])));
-  return m;
+/* The scaled sizes C_{N-1} and C_N of the last two coefficients (see the
+ * header), each component's weight 1/(atol + rtol |x_i|) computed once (as
+ * comparisons, not fmax: a libm call each). */
+static void scaled_last(const tay_ws *w, double *c1, double *c2) {
+  const size_t n = w->n, N = w->order;
+  const double *a = w->c + (N - 1) * n, *b = w->c + N * n;
+  double m1 = 0.0, m2 = 0.0;
+  for (size_t i = 0; i < n; i++) {
+    const double wi = 1.0 / (w->atol + w->rtol * fabs(w->c[i]));
+    const double v1 = fabs(a[i]) * wi, v2 = fabs(b[i]) * wi;
+    m1 = v1 > m1 ? v1 : m1;
+    m2 = v2 > m2 ? v2 : m2;
+  }
+  *c1 = m1;
+  *c2 = m2;
 }
 
 /* The step (the header's rule) for two scaled sizes of the last terms. */
 static double step_for(double c1, double c2, size_t N) {
   const double l1 = c1 > 0 ? -log(c1) / (double)(N - 1) : HUGE_VAL;
   const double l2 = c2 > 0 ? -log(c2) / (double)N : HUGE_VAL;
-  return SHM_TAY_SAFE * exp(fmin(l1, l2)); /* one exp: cheaper than two pow */
+  return SHM_TAY_SAFE * exp(l1 < l2 ? l1 : l2); /* one exp: cheaper than two pow */
 }
 
 /* The longest step h_x over which the switching functions' series (whose
@@ -162,8 +170,10 @@ static double switching_step(const tay_ws *w, double h_x) {
     if (k > 0 && memcmp(a + 1, a + 1 - L, N * sizeof *a) == 0)
       continue;
     const double wk = w->atol + w->rtol * fabs(a[1]) * h_x;
-    if (a[N] != 0.0 || a[N - 1] != 0.0)
-      h = fmin(h, step_for(fabs(a[N - 1]) / wk, fabs(a[N]) / wk, N));
+    if (a[N] != 0.0 || a[N - 1] != 0.0) {
+      const double hk = step_for(fabs(a[N - 1]) / wk, fabs(a[N]) / wk, N);
+      h = hk < h ? hk : h;
+    }
   }
   return h;
 }
@@ -229,7 +239,8 @@ static shm_status tay_step(void *ws, double t_limit, char *msg, size_t len) {
              rc > 0 ? ", recoverable, persisting" : "", w->t);
     return SHM_ERHS;
   }
-  const double c1 = scaled(w, N - 1), c2 = scaled(w, N);
+  double c1, c2;
+  scaled_last(w, &c1, &c2);
   /* a non-finite coefficient propagates to the last ones (and to the state,
    * which the driver checks) */
   if (!isfinite(c1) || !isfinite(c2)) {
@@ -242,7 +253,7 @@ static shm_status tay_step(void *ws, double t_limit, char *msg, size_t len) {
   h = isfinite(h) ? h : fmin(t_limit - w->t, fmax(1.0, fabs(w->t)));
   if (w->h_init > 0 && w->t_prev == w->t && w->steps == 0)
     h = fmin(h, w->h_init);
-  h = fmin(h, w->h_max);
+  h = w->h_max < h ? w->h_max : h;
   const int clipped = w->t + 1.01 * h >= t_limit;
   if (clipped)
     h = t_limit - w->t;
