@@ -122,6 +122,36 @@ static void test_closed_forms(const shm_ode_method *m) {
   }
 }
 
+/* The first step after every shm_ode_init is h_init: with one step
+ * allowed, t0 + 0.9 h_init is reached and t0 + 2.5 h_init is not (the
+ * natural first step here is far longer), after each of several inits. */
+static void test_first_step(const shm_ode_method *m) {
+  shm_system dec = {1, decay_rhs, NULL, 0, NULL, NULL, NULL, decay_taylor, 0};
+  shm_ode_options opt;
+  shm_ode_options_default(&opt);
+  opt.rtol = 1e-4; /* loose enough that every method accepts a first step of h_init */
+  opt.atol = 1e-6;
+  opt.h_init = 1e-4;
+  opt.max_steps = 1;
+  shm_ode *o = shm_ode_create(m, &dec, &opt);
+  CHECK(o != NULL, "create");
+  if (!o)
+    return;
+  const double x0 = 1.0, t0s[3] = {0.0, 5.0, 0.0};
+  double x[1];
+  for (int i = 0; i < 3; i++) {
+    const double t0 = t0s[i];
+    CHECK(shm_ode_init(o, t0, &x0, HUGE_VAL) == SHM_OK, "init %d", i);
+    shm_status st = shm_ode_advance(o, t0 + 0.9e-4, x, NULL);
+    CHECK(st == SHM_OK, "init %d: t0 + 0.9 h_init in one step: status %d (%s)", i, (int)st,
+          shm_ode_last_error(o));
+    CHECK(shm_ode_init(o, t0, &x0, HUGE_VAL) == SHM_OK, "init %d again", i);
+    st = shm_ode_advance(o, t0 + 2.5e-4, x, NULL);
+    CHECK(st == SHM_EMAXSTEPS, "init %d: t0 + 2.5 h_init not in one step: status %d", i, (int)st);
+  }
+  shm_ode_destroy(o);
+}
+
 /* Output between steps: 2001 samples on [0, 10] from dense output, far
  * more samples than steps, each matching the closed form. */
 static void test_dense_output(const shm_ode_method *m) {
@@ -655,6 +685,7 @@ int main(void) {
     CHECK(shm_ode_method_find(mname) == m && shm_ode_method_description(m),
           "[%s] lookup by name", mname);
     test_closed_forms(m);
+    test_first_step(m);
     test_dense_output(m);
     test_switch(m, 0);
     test_switch(m, 1);

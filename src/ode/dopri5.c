@@ -288,6 +288,7 @@ static shm_status dp5_step(void *ws, double t_limit, char *msg, size_t len) {
         h_new = fmin(h_new, h);
       w->rejected_last = 0;
       w->kink_last = 0;
+      w->nonfinite_last = 0; /* as dop853: a later underflow is not blamed on it */
       w->h_prop = clipped ? fmax(h_new, w->h_prop) : h_new;
       dp5_accept(w, h, clipped ? t_limit : w->t + h);
       return SHM_OK;

@@ -68,6 +68,7 @@ typedef struct {
   double *c;        /* the last step's series at t_prev, c[k n + i] */
   double *gc;       /* the switching functions' series (sys->taylor_switching), or NULL */
   long steps, rejected, nexp;
+  int fresh; /* no step since a new start (reset without keep_h) */
 } tay_ws;
 
 /* The order for the options (see the header). */
@@ -121,7 +122,7 @@ static void tay_destroy(void *ws) {
 static shm_status tay_reset(void *ws, double t, const double *x, int keep_h, char *msg,
                             size_t len) {
   tay_ws *w = ws;
-  (void)keep_h; /* every step sizes itself from its own series */
+  w->fresh = !keep_h; /* a new start (not a restart at a surface): h_init applies */
   (void)msg;
   (void)len;
   for (size_t i = 0; i < w->n; i++)
@@ -251,8 +252,9 @@ static shm_status tay_step(void *ws, double t_limit, char *msg, size_t len) {
   if (w->gc && isfinite(h))
     h = switching_step(w, h);
   h = isfinite(h) ? h : fmin(t_limit - w->t, fmax(1.0, fabs(w->t)));
-  if (w->h_init > 0 && w->t_prev == w->t && w->steps == 0)
-    h = fmin(h, w->h_init);
+  if (w->h_init > 0 && w->fresh && w->h_init < h)
+    h = w->h_init;
+  w->fresh = 0;
   h = w->h_max < h ? w->h_max : h;
   const int clipped = w->t + 1.01 * h >= t_limit;
   if (clipped)
