@@ -37,6 +37,8 @@ void shm_csv_provenance(shm_csv *csv, const char *command, const shm_params *ps,
 /* Fields of the current row; shm_csv_end_row ends it. */
 void shm_csv_str(shm_csv *csv, const char *s);
 void shm_csv_num(shm_csv *csv, double v);
+/* n numbers in a row (the same as n shm_csv_num, with one check for room). */
+void shm_csv_nums(shm_csv *csv, const double *v, size_t n);
 void shm_csv_int(shm_csv *csv, long v);
 void shm_csv_end_row(shm_csv *csv);
 
@@ -54,7 +56,7 @@ void shm_csv_abort(shm_csv *csv);
 
 /* The shortest decimal that reads back as v (closest to v among those);
  * plain notation from 1e-6 to 1e21, exponent form (1.5e-7, 1e+21) outside;
- * buf needs 32 bytes. Non-finite values are written as "nan"/"inf"/"-inf"
+ * buf needs 32 bytes (the longest text is 25). Non-finite values are written as "nan"/"inf"/"-inf"
  * but the analyses never emit them (they report the failure instead). */
 void shm_format_double(char *buf, size_t len, double v);
 

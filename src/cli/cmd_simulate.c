@@ -18,10 +18,8 @@ static int keep_sample(double t, const double *x, const double *y, void *user) {
   history *h = user;
   if (h->csv) {
     shm_csv_num(h->csv, t);
-    for (size_t i = 0; i < h->nx; i++)
-      shm_csv_num(h->csv, x[i]);
-    for (size_t i = 0; i < h->ny; i++)
-      shm_csv_num(h->csv, y[i]);
+    shm_csv_nums(h->csv, x, h->nx);
+    shm_csv_nums(h->csv, y, h->ny);
     shm_csv_end_row(h->csv);
     h->n++;
     return 0;

@@ -15,7 +15,7 @@
  * each fresh 4 KiB page a process touches costs about as much as a write()
  * of it here, so a large buffer is slower than a few more system calls. */
 #define CSV_BUF 16384
-#define NUM_MAX 32 /* longest number text (dtoa.cc), with room to spare */
+#define NUM_MAX 48 /* room for a number (dtoa.cc: the text is <= 25, it writes up to 42) */
 
 struct shm_csv {
   shm_atomic_file af;
@@ -28,7 +28,7 @@ struct shm_csv {
 };
 
 /* Implemented in dtoa.cc (Schubfach, shortest round-trip): the text of a
- * finite v into buf[32], without a terminating zero; its length, or -1. */
+ * finite v into buf[48], without a terminating zero; its length, or -1. */
 int shm_dtoa_shortest(double v, char *buf);
 
 /* The text of v into p[NUM_MAX] (no terminating zero); its length. */
@@ -259,6 +259,22 @@ void shm_csv_num(shm_csv *csv, double v) {
     *p++ = ',';
   p += format_double(p, v);
   csv->len = (size_t)(p - csv->buf);
+}
+
+void shm_csv_nums(shm_csv *csv, const double *v, size_t n) {
+  for (size_t done = 0; done < n;) {
+    /* room for as many as the block holds at once */
+    const size_t per = 1 + NUM_MAX, fit = sizeof csv->buf / per;
+    const size_t m = n - done < fit ? n - done : fit;
+    char *p = room(csv, m * per);
+    for (size_t i = 0; i < m; i++) {
+      if (csv->fields++)
+        *p++ = ',';
+      p += format_double(p, v[done + i]);
+    }
+    csv->len = (size_t)(p - csv->buf);
+    done += m;
+  }
 }
 
 void shm_csv_int(shm_csv *csv, long v) {

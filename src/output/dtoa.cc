@@ -155,10 +155,33 @@ const char *digits_of(uint64_t f, char *tmp, int *n) {
   return tmp + 24 - *n;
 }
 
+// Removes the trailing decimal zeros of dec.f (a multiple of 10): by eight,
+// four, two and one at a time (a loop of one at a time cost ~15 divisions a
+// number in the time column, 0.001 ... 4, whose decimals come with 15 zeros).
+void strip_zeros(decimal *dec) {
+  while (dec->f % 100000000 == 0) {
+    dec->f /= 100000000;
+    dec->e += 8;
+  }
+  if (dec->f % 10000 == 0) {
+    dec->f /= 10000;
+    dec->e += 4;
+  }
+  if (dec->f % 100 == 0) {
+    dec->f /= 100;
+    dec->e += 2;
+  }
+  if (dec->f % 10 == 0) {
+    dec->f /= 10;
+    dec->e += 1;
+  }
+}
+
 } // namespace
 
 // The longest text: "-2.2250738585072014e-308" is 24 characters, the plain
-// form at most "-0.0000012345678901234567" (25).
+// form at most "-0.0000012345678901234567" (25). buf needs 48 bytes: the
+// plain forms are laid out with fixed-length copies that write up to 42.
 extern "C" int shm_dtoa_shortest(double v, char *buf) {
   uint64_t bits;
   std::memcpy(&bits, &v, sizeof bits);
@@ -183,28 +206,31 @@ extern "C" int shm_dtoa_shortest(double v, char *buf) {
     else
       dec = to_decimal(-mq, c, t == 0 && bq > 1);
   }
-  while (dec.f % 10 == 0) {
-    dec.f /= 10;
-    dec.e++;
-  }
-  char tmp[24];
+  if (dec.f % 10 == 0)
+    strip_zeros(&dec);
+  // the digits at the end of tmp[0..24), followed by 24 bytes that the
+  // fixed-length copies below may read past them
+  char tmp[48];
+  std::memset(tmp + 24, 0, 24);
   int n;
   const char *d = digits_of(dec.f, tmp, &n);
   const int e10 = dec.e + n - 1; // v = d[0].d[1...] 10^e10
   char *p = buf + k;
   if (e10 >= -6 && e10 < 21) {
+    // copies of a fixed 24 bytes (whole registers, no length-dependent
+    // copy loop), past the end of the text: up to buf + 42
     if (e10 >= n - 1) { // an integer: the digits, then zeros
-      std::memcpy(p, d, (size_t)n);
-      std::memset(p + n, '0', (size_t)(e10 - n + 1));
+      std::memcpy(p, d, 24);
+      std::memcpy(p + n, "000000000000000000000000", 24);
       p += e10 + 1;
     } else if (e10 >= 0) { // the point inside the digits
-      std::memcpy(p, d, (size_t)(e10 + 1));
+      std::memcpy(p, d, 24);
       p[e10 + 1] = '.';
-      std::memcpy(p + e10 + 2, d + e10 + 1, (size_t)(n - e10 - 1));
+      std::memcpy(p + e10 + 2, d + e10 + 1, 24);
       p += n + 1;
     } else { // 0.000ddd
-      std::memcpy(p, "0.000000", (size_t)(1 - e10));
-      std::memcpy(p + 1 - e10, d, (size_t)n);
+      std::memcpy(p, "0.000000", 8);
+      std::memcpy(p + 1 - e10, d, 24);
       p += 1 - e10 + n;
     }
     return (int)(p - buf);
