@@ -362,9 +362,10 @@ static double poly_at(const double *a, size_t N, double s, double *deriv) {
  * SHM_ODE_SERIES_PIECES pieces of [0, h] at once, by Horner in s: the sums
  * of the points are independent (one point at a time, each waited on its
  * own chain of dependent multiply-adds). */
-static void poly_at_pieces(const double *a, size_t N, double h, double *v, double *d) {
+static void poly_at_pieces(const double *restrict a, size_t N, double h, double *restrict v_out,
+                           double *restrict d_out) {
   enum { M = SHM_ODE_SERIES_PIECES };
-  double s[M];
+  double s[M], v[M], d[M]; /* locals: kept in registers, not stored at every order */
   for (int i = 0; i < M; i++) {
     s[i] = h * (i + 1) / M;
     v[i] = a[N];
@@ -375,6 +376,10 @@ static void poly_at_pieces(const double *a, size_t N, double h, double *v, doubl
       d[i] = d[i] * s[i] + v[i];
       v[i] = v[i] * s[i] + a[j];
     }
+  for (int i = 0; i < M; i++) {
+    v_out[i] = v[i];
+    d_out[i] = d[i];
+  }
 }
 
 /* The extremum of the polynomial in (sa, sb), where its derivative changes
@@ -499,12 +504,19 @@ static void bracket_changes(shm_ode *o, const double *gc, size_t N, double t0, d
       const double *a = gc + k * (N + 1);
       /* functions that differ by a constant (y1 -+ sigma tan(limit)) share B */
       if (k == 0 || memcmp(a + 1, a - N, N * sizeof(double)) != 0) {
-        double hp = 1;
-        B = 0;
-        for (size_t j = 1; j <= N; j++) {
-          hp *= h;
-          B += fabs(a[j]) * hp;
+        /* odd and even powers in two chains (one chain of h^j was ~14 %
+         * of the driver's time) */
+        const double h2 = h * h;
+        double ho = h, he = h2, bo = 0, be = 0;
+        for (size_t j = 1; j <= N; j += 2) {
+          bo += fabs(a[j]) * ho;
+          ho *= h2;
         }
+        for (size_t j = 2; j <= N; j += 2) {
+          be += fabs(a[j]) * he;
+          he *= h2;
+        }
+        B = bo + be;
       }
       series_bracket(o, k, a, N, t0, te, B);
     }
