@@ -415,7 +415,8 @@ static void somieski_switching(double t, const double *x, const double *p, unsig
                                double *g) {
   (void)t;
   const double y1 = x[SHM_SOM_Y1], sigma = p[SHM_SOM_SIGMA];
-  const double ytd = sigma * tan_of(p[SHM_SOM_DELTA], 0), ytg = sigma * tan_of(p[SHM_SOM_ALPHA_G], 1);
+  const double ytd = sigma * tan_of(p[SHM_SOM_DELTA], 0);
+  const double ytg = sigma * tan_of(p[SHM_SOM_ALPHA_G], 1);
   g[0] = y1 - ytd;
   g[1] = y1 + ytd;
   g[2] = y1 - ytg;

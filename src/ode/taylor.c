@@ -46,7 +46,7 @@
 
 #define SHM_TAY_SAFE 0.9        /* safety factor on the step */
 #define SHM_TAY_ORDER_MIN 4     /* lowest order chosen from the tolerances */
-#ifndef SHM_TAY_ORDER_EXTRA
+#ifndef SHM_TAY_ORDER_EXTRA /* -D for the order experiments of docs/benchmarks.md */
 #define SHM_TAY_ORDER_EXTRA 7   /* added to ceil(-ln(tol)/2) (Jorba & Zou: 1) */
 #endif
 #define SHM_TAY_MAX_RETRY 8     /* retries of a recoverable callback failure */
@@ -57,7 +57,7 @@ const double shm_tay_recip[SHM_TAYLOR_MAX_ORDER + 2] = {
     0.0,         1.0,         1.0 / 2,     1.0 / 3,     RECIP4(4),  RECIP4(8),  RECIP4(12),
     RECIP4(16),  RECIP4(20),  RECIP4(24),  RECIP4(28),  RECIP4(32), RECIP4(36), 1.0 / 40,
     1.0 / 41};
-_Static_assert(SHM_TAYLOR_MAX_ORDER == 40, "shm_tay_recip: one entry per order up to the maximum + 1");
+_Static_assert(SHM_TAYLOR_MAX_ORDER == 40, "shm_tay_recip: an entry per order to the maximum + 1");
 
 typedef struct {
   const shm_system *sys;
