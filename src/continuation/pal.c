@@ -27,6 +27,7 @@
  * component) and the sign of the branch-point determinant are unchanged by
  * the positive scaling. */
 #include "continuation/pal.h"
+#include "core/illinois.h"
 #include "continuation/branch.h"
 
 #include <lapacke.h>
@@ -298,35 +299,11 @@ shm_status pal_tangent(const pal_problem *pb, const shm_cont_options *opt, const
   return st;
 }
 
-/* The Illinois method (regula falsi that halves the stale end's value when
- * the same end is kept twice) on a bracket [sa, sb] of a sign change. */
-typedef struct {
-  double sa, fa, sb, fb;
-  int side; /* the end replaced last: 1 for b, -1 for a, 0 none yet */
-} illinois;
-
-/* The next trial point: the secant through the ends, or the midpoint if
- * that falls outside the bracket. */
-static double illinois_trial(const illinois *il) {
-  const double s = il->sb - il->fb * (il->sb - il->sa) / (il->fb - il->fa);
+/* The next trial point of the Illinois bracket (core/illinois.h): the
+ * secant through the ends, or the midpoint if that falls outside. */
+static double illinois_trial(const shm_illinois *il) {
+  const double s = shm_illinois_secant(il);
   return s > fmin(il->sa, il->sb) && s < fmax(il->sa, il->sb) ? s : 0.5 * (il->sa + il->sb);
-}
-
-/* The bracket after the value f at the trial point s. */
-static void illinois_update(illinois *il, double s, double f) {
-  if ((f > 0) == (il->fb > 0)) {
-    il->sb = s;
-    il->fb = f;
-    if (il->side == 1)
-      il->fa *= 0.5;
-    il->side = 1;
-  } else {
-    il->sa = s;
-    il->fa = f;
-    if (il->side == -1)
-      il->fb *= 0.5;
-    il->side = -1;
-  }
 }
 
 /* Locate the zero of test k over the step (u, t, ds) by Illinois in s. */
@@ -334,7 +311,7 @@ static int locate_test(pal_ws *w, const double *u, const double *t, double ds, s
                        double fa, double fb, double *out, double *s_out, double *tests,
                        double *tn, shm_error *err) {
   const size_t n = w->n;
-  illinois il = {0.0, fa, ds, fb, 0};
+  shm_illinois il = {0.0, fa, ds, fb, 0};
   double s = ds;
   double *up = malloc(2 * n * sizeof(double));
   if (!up)
@@ -353,7 +330,7 @@ static int locate_test(pal_ws *w, const double *u, const double *t, double ds, s
     memcpy(out, v, n * sizeof(double));
     if (f == 0.0 || fabs(il.sb - il.sa) <= w->opt->locate_tol * fabs(ds))
       break;
-    illinois_update(&il, s, f);
+    shm_illinois_update(&il, s, f, (f > 0) == (il.fb > 0));
   }
   *s_out = s;
   free(up);
@@ -371,7 +348,7 @@ static int locate_value(pal_ws *w, const double *u, const double *v, const doubl
   double *up = malloc(n * sizeof(double));
   if (!up)
     return -1;
-  illinois il = {0.0, u[idx] - value, ds, v[idx] - value, 0};
+  shm_illinois il = {0.0, u[idx] - value, ds, v[idx] - value, 0};
   double s = ds;
   const double tol = 1e-13 * fmax(fabs(value), 1.0);
   int done = 0;
@@ -387,7 +364,7 @@ static int locate_value(pal_ws *w, const double *u, const double *v, const doubl
     if (fabs(f) <= tol)
       done = 1;
     else
-      illinois_update(&il, s, f);
+      shm_illinois_update(&il, s, f, (f > 0) == (il.fb > 0));
   }
   free(up);
   *s_out = s;

@@ -18,6 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/illinois.h"
 #include "ode/method.h"
 
 /* Retakes of a step crossing a switching surface before the driver settles
@@ -235,35 +236,23 @@ static double event_tol(const shm_ode *o, double t) {
 static void locate_root(shm_ode *o, int kind, size_t k, double ta, double ga, double tb,
                         double gb, double *tl, double *tr) {
   const double tol = event_tol(o, tb);
-  double gl = ga, gr = gb;
-  int side = 0;
   *tl = ta;
   *tr = tb;
   if (gb == 0.0) {
     *tl = tb - fmin(tol, tb - ta);
     return;
   }
-  for (int it = 0; *tr - *tl > tol; it++) {
-    double t = it < SHM_ODE_ILLINOIS_MAX ? *tr - gr * (*tr - *tl) / (gr - gl)
-                                          : 0.5 * (*tl + *tr);
-    t = fmax(*tl + 0.5 * tol, fmin(*tr - 0.5 * tol, t));
+  shm_illinois il = {ta, ga, tb, gb, 0};
+  for (int it = 0; il.sb - il.sa > tol; it++) {
+    double t = it < SHM_ODE_ILLINOIS_MAX ? shm_illinois_secant(&il) : 0.5 * (il.sa + il.sb);
+    t = fmax(il.sa + 0.5 * tol, fmin(il.sb - 0.5 * tol, t));
     const double g = eval_at(o, kind, k, t);
-    if (g == 0.0 || (g > 0) == (gr > 0)) { /* t is past the root */
-      *tr = t;
-      gr = g;
-      if (side == 1)
-        gl *= 0.5;
-      side = 1;
-      if (g == 0.0)
-        *tl = fmax(*tl, t - tol);
-    } else {
-      *tl = t;
-      gl = g;
-      if (side == -1)
-        gr *= 0.5;
-      side = -1;
-    }
+    shm_illinois_update(&il, t, g, g == 0.0 || (g > 0) == (il.fb > 0)); /* past the root */
+    if (g == 0.0)
+      il.sa = fmax(il.sa, t - tol);
   }
+  *tl = il.sa;
+  *tr = il.sb;
 }
 
 /* Sign change of an unmasked component from g0 to g1 (g1 may be zero). */
@@ -387,28 +376,16 @@ static void poly_at_pieces(const double *restrict a, size_t N, double h, double 
 static double poly_extremum(const double *a, size_t N, double sa, double da, double sb,
                             double db) {
   const double tol = 1e-6 * (sb - sa);
-  int side = 0;
-  for (int it = 0; it < 40 && sb - sa > tol; it++) {
-    const double s = fmax(sa, fmin(sb, sb - db * (sb - sa) / (db - da)));
+  shm_illinois il = {sa, da, sb, db, 0};
+  for (int it = 0; it < 40 && il.sb - il.sa > tol; it++) {
+    const double s = fmax(il.sa, fmin(il.sb, shm_illinois_secant(&il)));
     double d;
     (void)poly_at(a, N, s, &d);
     if (d == 0.0)
       return s;
-    if ((d > 0) == (db > 0)) {
-      sb = s;
-      db = d;
-      if (side == 1)
-        da *= 0.5;
-      side = 1;
-    } else {
-      sa = s;
-      da = d;
-      if (side == -1)
-        db *= 0.5;
-      side = -1;
-    }
+    shm_illinois_update(&il, s, d, (d > 0) == (il.fb > 0));
   }
-  return 0.5 * (sa + sb);
+  return 0.5 * (il.sa + il.sb);
 }
 
 /* The first sign change of component k in the step [t0, te] from its series

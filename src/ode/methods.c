@@ -2,6 +2,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "core/illinois.h"
 #include "ode/method.h"
 
 static const shm_ode_method *const methods[] = {
@@ -68,28 +69,15 @@ double shm_ode_surface_fraction(const shm_system *sys, double t, double h, const
     if (!((g0[k] < 0 && g1[k] > 0) || (g0[k] > 0 && g1[k] < 0)))
       continue;
     /* Illinois on [0, 1] for g_k's root; theta keeps the earliest over k */
-    double sl = 0, gl = g0[k], sr = 1, gr = g1[k];
-    int side = 0;
-    for (int it = 0; it < 30 && sr - sl > 1e-6; it++) {
-      const double s = fmax(sl + 1e-6, fmin(sr - 1e-6, sr - gr * (sr - sl) / (gr - gl)));
+    shm_illinois il = {0.0, g0[k], 1.0, g1[k], 0};
+    for (int it = 0; it < 30 && il.sb - il.sa > 1e-6; it++) {
+      const double s = fmax(il.sa + 1e-6, fmin(il.sb - 1e-6, shm_illinois_secant(&il)));
       const double g = hermite_g(sys, t, h, x0, f0, x1, f1, s, xs, gs, k);
-      if (g == 0.0 || (g > 0) == (gr > 0)) {
-        sr = s;
-        gr = g;
-        if (side == 1)
-          gl *= 0.5;
-        side = 1;
-        if (g == 0.0)
-          break;
-      } else {
-        sl = s;
-        gl = g;
-        if (side == -1)
-          gr *= 0.5;
-        side = -1;
-      }
+      shm_illinois_update(&il, s, g, g == 0.0 || (g > 0) == (il.fb > 0));
+      if (g == 0.0)
+        break;
     }
-    theta = fmin(theta, sr);
+    theta = fmin(theta, il.sb);
   }
   return theta;
 }
