@@ -163,13 +163,23 @@ static double tan_of(double a, int slot) {
   return val[slot];
 }
 
-/* The series of the solution and of the tyre moment in one region of the
- * tyre laws and one friction mode (somieski_taylor; used in STICK, the other
- * modes have free_series below): the loop is compiled
+/* The series of the solution and of the tyre moment T in one region of the
+ * tyre laws and one friction mode (somieski_taylor). The loop is compiled
  * once for each combination of the flags, which are constants in each copy
  * (lin: Fy linear in alpha, sinm: Mz on its sine, stick; alpha's series is
- * needed if lin or sinm). A copy without branches on them in the loop cost
- * ~25 % fewer instructions than one loop testing them at every order. */
+ * needed if lin or sinm): a copy without tests of them at every order cost
+ * ~25 % fewer instructions than one loop testing them.
+ *
+ * Each new coefficient is the part from the older coefficients plus
+ * multiples of the newest ones (for k >= 2: atan's term dal[k-1] u[1], the
+ * sine's dth[1] cs[k-1] and dth[k] cs[0] / k = pi/alpha_g cs[0] alpha[k],
+ * the state's newest psi_dot), the same sums in another order. The
+ * recurrences are a chain through every order (alpha[k] -> T[k] ->
+ * psi_dot[k+1] -> y1[k+2] -> alpha[k+2], and alpha[k-1] -> alpha[k] in
+ * atan's sum); with each link waiting on a whole sum and its scaling, by
+ * count of the latencies ~50 cycles an order against ~20 this way.
+ * Measured: bench_sim's integration 2.07 -> 1.95 ms (-6 %), the same
+ * accuracy. */
 typedef struct {
   double V, Vs, ea, cpsi, cw, inv_Iz, inv_sigma, inv_u0, kfy, kmz, pi_ag, M5;
   int T_last; /* T needed to the last order (the STICK friction surfaces) */
@@ -185,60 +195,14 @@ static inline __attribute__((always_inline)) void
 series_loop(const series_consts *q, series_work *w, size_t order, double *c, const int lin,
             const int sinm, const int stick) {
   enum { P = SHM_SOM_PSI, W = SHM_SOM_PSI_DOT, Y = SHM_SOM_Y1, N = SHM_SOM_NSTATES };
-  for (size_t k = 0;; k++) {
-    const double *ck = c + N * k;
-    if (k > 0 && (lin || sinm) && (k < order || q->T_last)) {
-      /* the k-th coefficients of alpha and T */
-      w->r[k] = ck[Y] * q->inv_sigma;
-      w->al[k] = shm_tay_atan(w->r, w->u, w->dal, k, q->inv_u0);
-      w->dal[k] = (double)k * w->al[k];
-      w->u[k] = shm_tay_sqr(w->r, k);
-      w->T[k] = lin ? -q->kfy * w->al[k] : 0.0;
-      if (sinm) {
-        w->dth[k] = q->pi_ag * w->dal[k];
-        shm_tay_sincos(w->dth, w->sn, w->cs, k);
-        w->T[k] += q->kmz * w->sn[k];
-      }
-    } else if (k > 0) {
-      w->T[k] = 0.0;
-    }
-    if (k == order)
-      break;
-    double *cn = c + N * (k + 1);
-    const double inv = shm_tay_recip[k + 1];
-    if (stick) {
-      cn[P] = cn[W] = 0.0;
-      cn[Y] = (q->V * ck[P] - q->Vs * ck[Y]) * inv;
-      continue;
-    }
-    const double M = q->cpsi * ck[P] + q->cw * ck[W] + w->T[k] + (k == 0 ? q->M5 : 0.0);
-    cn[P] = ck[W] * inv;
-    cn[W] = M * q->inv_Iz * inv;
-    cn[Y] = (q->V * ck[P] + q->ea * ck[W] - q->Vs * ck[Y]) * inv;
-  }
-}
-
-/* series_loop outside STICK, with each new coefficient written as the part
- * from the older coefficients plus multiples of the newest ones (for
- * k >= 2: atan's term dal[k-1] u[1], the sine's dth[1] cs[k-1] and
- * dth[k] cs[0] / k = pi/alpha_g cs[0] alpha[k], the state's newest
- * psi_dot), the same sums in another order. The recurrences are a chain
- * through every order (alpha[k] -> T[k] -> psi_dot[k+1] -> y1[k+2] ->
- * alpha[k+2], and alpha[k-1] -> alpha[k] in atan's sum), and in series_loop
- * each link waited on a whole sum and its scaling (by count of the
- * latencies, ~50 cycles an order against ~20 this way). Measured: bench_sim's
- * integration 2.07 -> 1.95 ms (-6 %), the same accuracy. */
-static inline __attribute__((always_inline)) void
-free_series(const series_consts *q, series_work *w, size_t order, double *c, const int lin,
-            const int sinm) {
-  enum { P = SHM_SOM_PSI, W = SHM_SOM_PSI_DOT, Y = SHM_SOM_Y1, N = SHM_SOM_NSTATES };
   double *restrict r = w->r, *restrict u = w->u, *restrict al = w->al, *restrict dal = w->dal;
   double *restrict dth = w->dth, *restrict sn = w->sn, *restrict cs = w->cs;
   const double pcs0 = q->pi_ag * cs[0], psn0 = q->pi_ag * sn[0];
-  for (size_t k = 0; k < order; k++) {
+  for (size_t k = 0;; k++) {
     const double *ck = c + N * k;
     double Tk = k == 0 ? w->T[0] : 0.0; /* T's k-th coefficient */
-    if (k > 0 && (lin || sinm)) { /* the k-th coefficients of alpha and T */
+    if (k > 0 && (lin || sinm) && (k < order || q->T_last)) {
+      /* the k-th coefficients of alpha and T */
       r[k] = ck[Y] * q->inv_sigma;
       const double g = shm_tay_recip[k] * q->inv_u0, kd = (double)k;
       double a = (kd * g) * r[k];
@@ -262,8 +226,17 @@ free_series(const series_consts *q, series_work *w, size_t order, double *c, con
         Tk = lin ? Tk + q->kmz * sk : q->kmz * sk;
       }
     }
+    if (stick && k > 0)
+      w->T[k] = Tk; /* for the STICK friction surfaces */
+    if (k == order)
+      break;
     double *cn = c + N * (k + 1);
     const double inv = shm_tay_recip[k + 1];
+    if (stick) { /* psi_dot = 0 held */
+      cn[P] = cn[W] = 0.0;
+      cn[Y] = (q->V * ck[P] - q->Vs * ck[Y]) * inv;
+      continue;
+    }
     cn[P] = ck[W] * inv;
     cn[Y] = ((q->V * inv) * ck[P] - (q->Vs * inv) * ck[Y]) + (q->ea * inv) * ck[W];
     cn[W] = ((q->cpsi * ck[P] + q->cw * ck[W]) + (k == 0 ? Tk + q->M5 : Tk)) * (q->inv_Iz * inv);
@@ -330,10 +303,10 @@ static int somieski_taylor(double t, const double *x, const double *p, unsigned 
   q.M5 = Md != 0.0 && !stick ? friction_moment(p, x, mode) : 0.0;
   const int lin = need_T && lin_fy, sinm = need_T && sin_mz;
   switch ((stick << 2) | (lin << 1) | sinm) {
-  case 0: free_series(&q, &w, order, c, 0, 0); break;
-  case 1: free_series(&q, &w, order, c, 0, 1); break;
-  case 2: free_series(&q, &w, order, c, 1, 0); break;
-  case 3: free_series(&q, &w, order, c, 1, 1); break;
+  case 0: series_loop(&q, &w, order, c, 0, 0, 0); break;
+  case 1: series_loop(&q, &w, order, c, 0, 1, 0); break;
+  case 2: series_loop(&q, &w, order, c, 1, 0, 0); break;
+  case 3: series_loop(&q, &w, order, c, 1, 1, 0); break;
   default: series_loop(&q, &w, order, c, lin, sinm, 1); break; /* STICK: rare */
   }
   if (!gc)
