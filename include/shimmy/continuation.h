@@ -1,5 +1,6 @@
 /* continuation.h: pseudo-arclength continuation of equilibria, of periodic
- * orbits, and of Hopf points in two parameters, with bifurcation detection.
+ * orbits, of Hopf points and of folds of cycles (LP curves) in two
+ * parameters, with bifurcation detection.
  *
  * The method (Keller's pseudo-arclength, as in AUTO and MatCont): a branch
  * of solutions of F(u) = 0, F: R^N -> R^(N-1), u = (state, parameter(s)), is
@@ -34,12 +35,15 @@
  * exactly (natural parameter) and labelled UZ; the end of the range gives EP.
  *
  * Cycles (periodic orbits) are unknowns u = (x0, T, mu) with
- *     x(T; x0, mu) - x0 = 0,   <x0 - x0_prev, f(x0_prev)> = 0,
- * the flow, monodromy and parameter sensitivity from orbit.h (single
- * shooting), stability and the labels from the Floquet multipliers. A branch
- * starts at a Hopf point from the critical eigenvector q (Re q orthogonal to
- * Im q): the zero-amplitude orbit (x_eq, 2 pi/omega, mu_H) with tangent Re q,
- * the first point at amplitude ds, phase <x0 - x_eq, Im q> = 0.
+ *     x(T; x0, mu) - x0 = 0,   <x0 - x0_prev, f(x0_prev) / sx^2> = 0,
+ * the phase condition in states scaled by sx (below), the flow, monodromy
+ * and parameter sensitivity from orbit.h (single shooting), stability and
+ * the labels from the Floquet multipliers. A branch starts at a Hopf point
+ * from the critical eigenvector q, scaled (qs = q / sx) and rotated so that
+ * Re qs is orthogonal to Im qs: the zero-amplitude orbit (x_eq, 2 pi/omega,
+ * mu_H) with tangent sx Re qs, the first point at scaled amplitude ds, phase
+ * <x0 - x_eq, -Im qs / sx> = 0; or at a converged orbit (from_orbit), with
+ * the scales from its half-ranges.
  *
  * Criticality of a Hopf point: the first Lyapunov coefficient l1 (Kuznetsov,
  * eq. 3.20), l1 = Re[<p, C(q,q,qb)> - 2 <p, B(q, A^-1 B(q,qb))>
@@ -146,14 +150,17 @@ typedef struct {
   double ds;        /* first step, in the scaled arclength (below), default 0.5 */
   double ds_min;    /* smallest step before giving up (MX), default 1e-6 */
   double ds_max;    /* largest step, default 2 */
-  /* The arclength is measured in scaled unknowns: states in SI units, the
-   * period of a cycle relative to the period at its Hopf point, omega of a
-   * Hopf curve relative to its start, each parameter in units of its scale:
+  /* The arclength is measured in scaled unknowns: states in SI units
+   * (equilibria, Hopf curves) or in the state scales sx of a cycle branch
+   * (|q_i| of the Hopf eigenvector, or the half-ranges of the start orbit
+   * for cycles from an orbit and LP curves), the period of a cycle relative
+   * to its first period, omega of a Hopf curve relative to its start, each
+   * parameter in units of its scale:
    * param_scale (param2_scale for the second parameter) if > 0, else
    * (default 0) 1 % of the width of its range, |hi - lo| / 100. So ds = 1
    * is a step of about 1 % of the range where the branch is monotone in the
-   * parameter, and a first cycle of amplitude ds (in the SI state norm) at a
-   * Hopf point; a load in N and an angle in rad weigh alike. */
+   * parameter, and a first cycle of scaled amplitude ds at a Hopf point; a
+   * load in N and an angle in rad weigh alike. */
   double param_scale, param2_scale;
   size_t max_points; /* points per branch, default 500 */
   double tol;       /* Newton: relative step tolerance per block (states, period,

@@ -28,7 +28,9 @@
  *
  * The amplitude convention. The input signal u of a nonlinearity (e.g. the
  * slip angle alpha = atan(y1/sigma)) is the signal assumed sinusoidal:
- * u = A sin(omega t), A reported in u's unit. The quasi-linear system is the
+ * u = A sin(omega t), A reported in u's unit (shm_hb_cycle.state_phase
+ * counts phases from the reference input's A cos(theta), the same wave
+ * shifted by a quarter period). The quasi-linear system is the
  * Jacobian at the equilibrium of the model's quasi-linear right-hand side
  * (each f_j(u) replaced by N_j u), so a nonlinear input map such as the atan
  * is linearised there (alpha ~ y1/sigma), exactly as in Somieski's block
@@ -45,8 +47,9 @@
  * first nonlinearity's input (the reference); the amplitudes of the other
  * inputs follow from the critical eigenvector, by fixed-point iteration
  * (their ratio to A is recomputed from the eigenvector until it settles,
- * from a_g = A, or where that has no pair from the eigenvector without the
- * other inputs' laws; relaxed when it stops contracting). Where it
+ * starting from a_g = A, or, where that gives no eigenvalue pair, from the
+ * eigenvector of the system without the other inputs' laws; relaxed when it
+ * stops contracting). Where it
  * does not settle, or the pair vanishes on the way (e.g. dry friction so
  * strong at a tiny yaw rate that the mode is overdamped), that amplitude
  * has no oscillatory pair, as where the Jacobian has no complex pair.

@@ -1,7 +1,8 @@
 /* cmd_continue.c: `shimmy continue`, pseudo-arclength continuation of the
  * equilibria in one parameter (Hopf points, with their criticality), of the
- * periodic orbits born at each Hopf point, and with --param2 of the Hopf
- * points in two parameters (the stability boundary). */
+ * periodic orbits born at each Hopf point or at the describing function's
+ * cycles (--start-df), and with --param2 of the Hopf points (the stability
+ * boundary) and the folds of cycles (--curves lp) in two parameters. */
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -704,9 +705,10 @@ const cli_command cli_cmd_continue = {
         "moment has no derivative), and no cycle grows from that HB: use --start-df (with\n"
         "--param2 and --curves lp, for the folds of these branches). docs/friction.md.\n"
         "Steps: the arclength is measured with each parameter in units of --param-scale\n"
-        "(default 1 % of its range), the period relative to the Hopf period, the states\n"
-        "scaled by the Hopf eigenvector (largest component 1, SI units): --ds 1 is about\n"
-        "1 % of the range, or a first cycle of amplitude 1 in the largest state.\n"
+        "(default 1 % of its range), the period relative to the first one, the states of\n"
+        "cycles scaled by the Hopf eigenvector (largest component 1, SI units), or by the\n"
+        "start orbit's half-ranges (--start-df, LP curves): --ds 1 is about 1 % of the\n"
+        "range, or a first cycle of amplitude 1 in the largest state.\n"
         "CSV columns: branch, kind (equilibrium, cycle, hopf, lp), the parameter(s), type,\n"
         "stable, the amplitudes (half the peak-to-peak over the cycle, 0 for equilibria and\n"
         "Hopf curves) of the section state and of the slip angle, named after them:\n"

@@ -1,11 +1,12 @@
 /* cycles.c: pseudo-arclength continuation of periodic orbits by single
  * shooting, starting at a Hopf point or at a converged orbit (continuation.h).
  *
- * u = (x0, T, mu), F(u) = [x(T; x0, mu) - x0; <x0 - x_ref, f_ref>], with
- * F_u = [[M - I, f(x(T)), dx(T)/dmu]; [f_ref^T, 0, 0]] from one integration
+ * u = (x0, T, mu), F(u) = [x(T; x0, mu) - x0; <x0 - x_ref, g_ref>], with
+ * F_u = [[M - I, f(x(T)), dx(T)/dmu]; [g_ref^T, 0, 0]] from one integration
  * of the flow with its variational equations and parameter sensitivity
- * (orbit.h). The phase reference (x_ref, f_ref) is the last point of the
- * branch and its velocity (at the Hopf start: x_eq and Im q). Test functions
+ * (orbit.h). The phase reference is the last point of the branch and its
+ * velocity in the scaled states, g_ref = f(x_ref) / sx^2 (at the Hopf
+ * start: x_eq and -Im qs / sx, qs the eigenvector in scaled states). Test functions
  * from the Floquet multipliers mu_i other than the trivial one:
  *   PD: Re prod (1 + mu_i),  NS: Re prod_{i<j} (mu_i mu_j - 1);
  * the engine adds LP (fold of cycles) and BP. The branch stops where the
@@ -35,7 +36,7 @@ typedef struct {
   shm_branch *br;
   double p[SHM_MAX_PARAMS], dp[SHM_MAX_PARAMS];
   double ref_x[NMAX], ref_g[NMAX]; /* phase condition <x0 - ref_x, ref_g> = 0 */
-  double sx[NMAX];                  /* state scales (from the Hopf eigenvector) */
+  double sx[NMAX];                  /* state scales (Hopf eigenvector, or start orbit) */
   double d_max;                     /* largest scaled distance of x0 from x_eq */
   int end_next;                     /* end after recording the next point */
   char end_why[160];
@@ -164,7 +165,7 @@ static int cy_confirm(void *vc, shm_point_type type) {
 static shm_status cy_record(void *vc, const double *u, shm_point_type type, shm_error *err) {
   cy_ctx *c = vc;
   const size_t n = c->n;
-    shm_cont_point pt;
+  shm_cont_point pt;
   memset(&pt, 0, sizeof pt);
   pt.type = type;
   pt.param = u[n + 1]; /* = c->u[n + 1], exact at located parameter values */

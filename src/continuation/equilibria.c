@@ -89,7 +89,7 @@ static int eq_confirm(void *vc, shm_point_type type) {
 static shm_status eq_record(void *vc, const double *u, shm_point_type type, shm_error *err) {
   eq_ctx *c = vc;
   const size_t n = c->n;
-    shm_cont_point pt;
+  shm_cont_point pt;
   memset(&pt, 0, sizeof pt);
   pt.type = type;
   pt.param = u[n]; /* = c->mu, exact at located parameter values */

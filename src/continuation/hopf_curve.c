@@ -113,7 +113,7 @@ static void hc_reference(void *vc, const double *u, double *t) {
 static shm_status hc_record(void *vc, const double *u, shm_point_type type, shm_error *err) {
   hc_ctx *c = vc;
   const size_t n = c->n;
-    shm_cont_point pt;
+  shm_cont_point pt;
   memset(&pt, 0, sizeof pt);
   pt.type = type;
   pt.param = u[3 * n + 1]; /* = the cached c->u, exact at located values */

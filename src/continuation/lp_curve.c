@@ -331,7 +331,6 @@ static void note_small(const lp_ctx *c, int mx, char *why, size_t len) {
            c->m->params[c->idx[1]].name, c->u[c->n + 2]);
 }
 
-/* Borders at the start: the singular vectors of A's smallest singular value. */
 /* The phase reference at the cycle u. */
 static shm_status lp_set_reference(lp_ctx *c, const double *u, shm_error *err) {
   const size_t n = c->n;
@@ -345,6 +344,7 @@ static shm_status lp_set_reference(lp_ctx *c, const double *u, shm_error *err) {
   return SHM_OK;
 }
 
+/* Borders at the start: the singular vectors of A's smallest singular value. */
 static shm_status lp_start_borders(lp_ctx *c, const double *u, shm_error *err) {
   const size_t na = c->n + 1;
   double A[(NMAX + 1) * (NMAX + 1)], S[NMAX + 1], U[(NMAX + 1) * (NMAX + 1)],

@@ -10,8 +10,8 @@
  * complex eigenvalue with Im > 0 and the largest real part among those
  * whose eigenvector moves the reference input (the first nonlinearity's,
  * whose amplitude is A; PAIR_INPUT_RTOL) (LAPACK dgeev).
- * A limit cycle is predicted where re(A) = 0: re is scanned on a uniform grid
- * for sign changes, each bracket refined by bisection (robust where the
+ * A limit cycle is predicted where re(A) = 0: re is scanned on a grid
+ * (uniform, or geometric for relays and where opt->scan asks) for sign changes, each bracket refined by bisection (robust where the
  * describing functions have kinks, e.g. at A = delta). Reference: Gelb &
  * Vander Velde 1968, ch. 2 (limit cycles of quasi-linear systems, and the
  * Loeb stability criterion). */
