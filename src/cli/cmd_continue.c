@@ -308,6 +308,29 @@ static void warn_mx(const shm_branch *br, size_t num, const shm_model *m, size_t
             br->stop_reason);
 }
 
+/* The next branch slot, initialised; NULL when the run holds MAX_BRANCHES
+ * already, with "<what> skipped" noted (what: printf-style). */
+static shm_branch *claim_branch(run_t *r, const char *what, ...) {
+  if (r->n == MAX_BRANCHES) {
+    char buf[256];
+    va_list ap;
+    va_start(ap, what);
+    vsnprintf(buf, sizeof buf, what, ap);
+    va_end(ap);
+    note_failure(r, "more than %d branches: %s skipped", MAX_BRANCHES, buf);
+    return NULL;
+  }
+  shm_branch *br = &r->br[r->n];
+  shm_branch_init(br);
+  return br;
+}
+
+/* Keep the branch computed in the claimed slot (warning if it stopped at MX). */
+static void keep_branch(run_t *r, const shm_model *m, size_t ip) {
+  r->n++;
+  warn_mx(&r->br[r->n - 1], r->n, m, ip);
+}
+
 /* 1 if (mu, mu2) lies on a curve of `kind` computed already (a segment
  * crossing mu2 within 1e-3 of the range of mu): two Hopf points, or two
  * folds, of one closed curve give it once. */
@@ -349,13 +372,10 @@ static size_t run_branches(run_t *r, const shm_params *ps, size_t ip, double lo,
     const char *what = kind == SHM_BRANCH_CYCLES ? "cycle branch" : "Hopf curve";
     if (kind == SHM_BRANCH_HOPF_CURVE && on_curve(r, kind, mu, ps->value[ip2], lo, hi))
       continue; /* on the curve from an earlier Hopf point */
-    if (r->n == MAX_BRANCHES) {
-      note_failure(r, "more than %d branches: the %s from the Hopf point at %s = %.10g skipped",
-                   MAX_BRANCHES, what, m->params[ip].name, shm_param_to_display(m, ip, mu));
+    shm_branch *br = claim_branch(r, "the %s from the Hopf point at %s = %.10g", what,
+                                  m->params[ip].name, shm_param_to_display(m, ip, mu));
+    if (!br)
       continue;
-    }
-    shm_branch *br = &r->br[r->n];
-    shm_branch_init(br);
     const double *xh = eq->x + k * eq->n_states;
     shm_error err;
     const shm_status st =
@@ -368,9 +388,8 @@ static size_t run_branches(run_t *r, const shm_params *ps, size_t ip, double lo,
       shm_branch_free(br);
       continue;
     }
-    r->n++;
+    keep_branch(r, m, ip);
     done++;
-    warn_mx(br, r->n, m, ip);
   }
   return done;
 }
@@ -403,9 +422,9 @@ static size_t cycles_from_df(run_t *r, const shm_params *ps, size_t ip, double l
   for (size_t c = 0; c < nc; c++) {
     double x[SHM_ORBIT_MAX_STATES];
     shm_hb_cycle_state(&cyc[c], M_PI / 4 - cyc[c].state_phase[0], x);
-    shm_orbit_options oo = opt->orbit;
     static shm_orbit orb;
-    if (shm_orbit_shoot(m, ps->value, x, 2 * M_PI / cyc[c].omega, &oo, &orb, &err) != SHM_OK) {
+    if (shm_orbit_shoot(m, ps->value, x, 2 * M_PI / cyc[c].omega, &opt->orbit, &orb, &err) !=
+        SHM_OK) {
       note_failure(r, "cycle branch from the describing function's cycle %zu at %s = %g %s "
                       "(%s amplitude %g %s): shooting from it failed: %s", c + 1, pn, mud, pu,
                    m->nonlin[0].input, cyc[c].amplitude, m->nonlin[0].input_unit, err.msg);
@@ -417,23 +436,65 @@ static size_t cycles_from_df(run_t *r, const shm_params *ps, size_t ip, double l
                on_branch(&r->br[b], 0, mu0, shm_orbit_amplitude(&orb, 0));
     if (known)
       continue;
-    if (r->n == MAX_BRANCHES) {
-      note_failure(r, "more than %d branches: the cycle branch from the describing function's "
-                      "cycle %zu at %s = %g %s skipped", MAX_BRANCHES, c + 1, pn, mud, pu);
+    shm_branch *br = claim_branch(r, "the cycle branch from the describing function's cycle %zu "
+                                     "at %s = %g %s", c + 1, pn, mud, pu);
+    if (!br)
       continue;
-    }
-    shm_branch *br = &r->br[r->n];
-    shm_branch_init(br);
     if (shm_cont_cycles_from_orbit(ps, ip, lo, hi, orb.x0, orb.T, mu0, opt, br, &err) != SHM_OK) {
       note_failure(r, "cycle branch from the describing function's cycle %zu at %s = %g %s "
                       "(shot: period %g s): %s", c + 1, pn, mud, pu, orb.T, err.msg);
       shm_branch_free(br);
       continue;
     }
-    r->n++;
+    keep_branch(r, m, ip);
     done++;
-    warn_mx(br, r->n, m, ip);
   }
+  return done;
+}
+
+/* --curves lp: the LP curve from every fold of cycles (LP) on the cycle
+ * branches computed so far, but for folds on a curve already; failures
+ * noted, and a note if there is no fold at all. Returns how many curves
+ * were computed. */
+static size_t lp_curves(run_t *r, const shm_params *ps, size_t ip, double lo, double hi,
+                        size_t ip2, double lo2, double hi2, const shm_cont_options *opt) {
+  const shm_model *m = ps->model;
+  const char *pn = m->params[ip].name;
+  size_t n_lp = 0, done = 0;
+  const size_t n_before = r->n;
+  for (size_t b = 0; b < n_before; b++) {
+    const shm_branch *cy = &r->br[b];
+    for (size_t k = 0; cy->kind == SHM_BRANCH_CYCLES && k < cy->n; k++) {
+      if (cy->pt[k].type != SHM_PT_LP)
+        continue;
+      n_lp++;
+      const double mu = cy->pt[k].param;
+      if (on_curve(r, SHM_BRANCH_LP_CURVE, mu, ps->value[ip2], lo, hi))
+        continue; /* a fold already on a computed curve */
+      shm_branch *br =
+          claim_branch(r, "the fold of cycles at %s = %.10g", pn, shm_param_to_display(m, ip, mu));
+      if (!br)
+        continue;
+      shm_error e;
+      const shm_status s2 = shm_cont_lp_curve(ps, ip, lo, hi, ip2, lo2, hi2,
+                                              cy->x + k * cy->n_states, cy->pt[k].period, mu,
+                                              opt, br, &e);
+      if (s2 != SHM_OK || br->n == 0) {
+        note_failure(r, "LP curve from the fold of cycles at %s = %.10g (branch %zu): %s", pn,
+                     shm_param_to_display(m, ip, mu), b + 1, s2 != SHM_OK ? e.msg : "no point");
+        shm_branch_free(br);
+        continue;
+      }
+      keep_branch(r, m, ip);
+      done++;
+    }
+  }
+  if (n_lp == 0)
+    note_failure(r,
+                 "no fold of cycles (LP) on the cycle branches at %s = %g %s: no LP curve to "
+                 "continue",
+                 m->params[ip2].name, shm_param_to_display(m, ip2, ps->value[ip2]),
+                 m->params[ip2].unit);
   return done;
 }
 
@@ -449,7 +510,7 @@ static int run_continue(const cli_common *common, const cli_args *args) {
   double lo = 0, hi = 0, lo2 = 0, hi2 = 0, uz[MAX_UZ];
   const char *spec = cli_get(args, "param"), *spec2 = cli_get(args, "param2");
   const int two = spec2 != NULL;
-  const int no_cycles_opt = cli_get(args, "no-cycles") != NULL;
+  const int no_cycles = cli_get(args, "no-cycles") != NULL;
   shm_cont_options opt;
   shm_cont_options_default(&opt);
   opt.ds = 1.0;
@@ -505,7 +566,7 @@ static int run_continue(const cli_common *common, const cli_args *args) {
     if (rc == CLI_OK && curves == 0u)
       rc = cli_error(CLI_USAGE, "--curves %s: expected hopf, lp or hopf,lp", cspec);
   }
-  if (rc == CLI_OK && two && no_cycles_opt && (curves & CURVE_LP))
+  if (rc == CLI_OK && two && no_cycles && (curves & CURVE_LP))
     rc = cli_error(CLI_USAGE, "continue: --no-cycles with --curves lp: the folds of cycles are "
                               "found on the cycle branches");
   double pscale = 0.0, pscale2 = 0.0;
@@ -533,7 +594,6 @@ static int run_continue(const cli_common *common, const cli_args *args) {
   opt.max_points = (size_t)max_points;
   opt.max_iter = (int)max_iter;
   opt.uz = opt.n_uz ? uz : NULL;
-  const int no_cycles = no_cycles_opt;
   const int want_cycles = two ? (curves & CURVE_LP) != 0 : !no_cycles;
   const int start_df = cli_get(args, "start-df") != NULL;
   if (start_df && (no_cycles || (two && !(curves & CURVE_LP)))) {
@@ -588,56 +648,17 @@ static int run_continue(const cli_common *common, const cli_args *args) {
    * and the others kept; the command fails only when no branch of the kinds
    * asked for could be computed. */
   size_t n_done = 0;
-  const char *pn = m->params[ip].name;
   if (rc == CLI_OK && (curves & CURVE_HOPF))
     n_done += run_branches(&r, ps, ip, lo, hi, ip2, lo2, hi2, &opt, SHM_BRANCH_HOPF_CURVE);
-  if (rc == CLI_OK && want_cycles)
-    n_done += (start_df ? cycles_from_df(&r, ps, ip, lo, hi, &opt)
-                        : run_branches(&r, ps, ip, lo, hi, ip2, lo2, hi2, &opt,
-                                       SHM_BRANCH_CYCLES)) *
-              (two ? 0u : 1u);
-  if (rc == CLI_OK && (curves & CURVE_LP)) {
-    size_t n_lp = 0;
-    const size_t n_before = r.n;
-    for (size_t b = 0; b < n_before; b++) {
-      const shm_branch *cy = &r.br[b];
-      for (size_t k = 0; cy->kind == SHM_BRANCH_CYCLES && k < cy->n; k++) {
-        if (cy->pt[k].type != SHM_PT_LP)
-          continue;
-        n_lp++;
-        const double mu = cy->pt[k].param;
-        if (on_curve(&r, SHM_BRANCH_LP_CURVE, mu, ps->value[ip2], lo, hi))
-          continue; /* a fold already on a computed curve */
-        if (r.n == MAX_BRANCHES) {
-          note_failure(&r, "more than %d branches: the fold of cycles at %s = %.10g skipped",
-                       MAX_BRANCHES, pn, shm_param_to_display(m, ip, mu));
-          continue;
-        }
-        shm_branch *br = &r.br[r.n];
-        shm_branch_init(br);
-        shm_error e;
-        const shm_status s2 = shm_cont_lp_curve(ps, ip, lo, hi, ip2, lo2, hi2,
-                                                cy->x + k * cy->n_states, cy->pt[k].period, mu,
-                                                &opt, br, &e);
-        if (s2 != SHM_OK || br->n == 0) {
-          note_failure(&r, "LP curve from the fold of cycles at %s = %.10g (branch %zu): %s", pn,
-                       shm_param_to_display(m, ip, mu), b + 1,
-                       s2 != SHM_OK ? e.msg : "no point");
-          shm_branch_free(br);
-          continue;
-        }
-        r.n++;
-        n_done++;
-        warn_mx(br, r.n, m, ip);
-      }
-    }
-    if (n_lp == 0)
-      note_failure(&r,
-                   "no fold of cycles (LP) on the cycle branches at %s = %g %s: no LP curve to "
-                   "continue",
-                   m->params[ip2].name, shm_param_to_display(m, ip2, ps->value[ip2]),
-                   m->params[ip2].unit);
+  if (rc == CLI_OK && want_cycles) { /* with --param2 the cycles only feed the LP curves */
+    const size_t k = start_df ? cycles_from_df(&r, ps, ip, lo, hi, &opt)
+                              : run_branches(&r, ps, ip, lo, hi, ip2, lo2, hi2, &opt,
+                                             SHM_BRANCH_CYCLES);
+    if (!two)
+      n_done += k;
   }
+  if (rc == CLI_OK && (curves & CURVE_LP))
+    n_done += lp_curves(&r, ps, ip, lo, hi, ip2, lo2, hi2, &opt);
   if (rc == CLI_OK && (two || !no_cycles) && n_done == 0)
     rc = cli_error(CLI_FAIL,
                    "continue: no %s could be computed (the reasons are in the warnings above)",
