@@ -23,6 +23,18 @@ double cont_param_scale(double given, double lo, double hi);
  * equally wide in every state that takes part, whatever its unit. */
 #define SHM_CONT_STATE_FLOOR 1e-2
 void cont_state_scales(size_t n, const double *amp, double *s);
+/* The largest half-range 0.5 (xmax_i - xmin_i) of a cycle's states. */
+double cont_max_half_range(size_t n, const double *xmin, const double *xmax);
+/* cont_state_scales from a cycle's half-ranges. */
+void cont_scales_from_range(size_t n, const double *xmin, const double *xmax, double *s);
+
+/* The phase reference of a cycle through u (its first n components the
+ * state; p the parameters at u): ref_x = u, ref_g = f(u)/s^2 in the state's
+ * own mode (shm_model_rhs_at), and, if t is not NULL, t projected onto the
+ * new condition (cont_phase_project). Returns the rhs status; on failure
+ * ref_g is kept (ref_x is already u). */
+int cont_phase_reference(const shm_model *m, const double *p, size_t n, const double *u,
+                         const double *s, double *ref_x, double *ref_g, double *t);
 
 /* The phase condition <x0 - x_ref, g> = 0 was replaced by one with gradient
  * g at the start of a step from a cycle with velocity f = f(x0): the old

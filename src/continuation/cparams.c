@@ -2,6 +2,7 @@
  * that derived parameters follow the continued ones. */
 #include <float.h>
 #include <math.h>
+#include <string.h>
 
 #include "continuation/branch.h"
 
@@ -34,6 +35,34 @@ void cont_state_scales(size_t n, const double *amp, double *s) {
     mx = fmax(mx, fabs(amp[i]));
   for (size_t i = 0; i < n; i++)
     s[i] = mx > 0 && isfinite(mx) ? fmax(fabs(amp[i]), SHM_CONT_STATE_FLOOR * mx) / mx : 1.0;
+}
+
+double cont_max_half_range(size_t n, const double *xmin, const double *xmax) {
+  double a = 0.0;
+  for (size_t i = 0; i < n; i++)
+    a = fmax(a, 0.5 * (xmax[i] - xmin[i]));
+  return a;
+}
+
+void cont_scales_from_range(size_t n, const double *xmin, const double *xmax, double *s) {
+  double amp[SHM_ORBIT_MAX_STATES];
+  for (size_t i = 0; i < n; i++)
+    amp[i] = 0.5 * (xmax[i] - xmin[i]);
+  cont_state_scales(n, amp, s);
+}
+
+int cont_phase_reference(const shm_model *m, const double *p, size_t n, const double *u,
+                         const double *s, double *ref_x, double *ref_g, double *t) {
+  double f[SHM_ORBIT_MAX_STATES];
+  memcpy(ref_x, u, n * sizeof *ref_x);
+  const int rc = shm_model_rhs_at(m, 0.0, u, p, f);
+  if (rc != 0)
+    return rc;
+  for (size_t i = 0; i < n; i++)
+    ref_g[i] = f[i] / (s[i] * s[i]);
+  if (t)
+    cont_phase_project(n, f, ref_g, t);
+  return 0;
 }
 
 void cont_phase_project(size_t n, const double *f, const double *g, double *t) {

@@ -135,16 +135,11 @@ static void cy_reference(void *vc, const double *u, double *t) {
       c->ref_g[i] = -c->qs_im[i] / c->sx[i];
     return;
   }
-  double mu = u[n + 1], f[NMAX];
+  double mu = u[n + 1];
   cont_params(c->ps, 1, &c->ip, &mu, c->p);
-  memcpy(c->ref_x, u, n * sizeof *c->ref_x);
-  /* f in the state's own mode (dry friction: stick or slip), as in shooting */
-  if (shm_model_rhs_at(c->m, 0.0, u, c->p, f) != 0)
-    return; /* keep the previous reference */
-  for (size_t i = 0; i < n; i++)
-    c->ref_g[i] = f[i] / (c->sx[i] * c->sx[i]);
-  if (t)
-    cont_phase_project(n, f, c->ref_g, t);
+  /* f in the state's own mode (dry friction: stick or slip), as in shooting;
+   * if it fails, the previous reference's direction is kept */
+  (void)cont_phase_reference(c->m, c->p, n, u, c->sx, c->ref_x, c->ref_g, t);
 }
 
 static int cy_confirm(void *vc, shm_point_type type) {
@@ -179,8 +174,7 @@ static shm_status cy_record(void *vc, const double *u, shm_point_type type, shm_
   for (size_t i = 0; i < n; i++)
     if (i != c->fq.trivial && hypot(c->fq.re[i], c->fq.im[i]) > 1.0)
       pt.n_unstable++;
-  for (size_t i = 0; i < n; i++)
-    c->amp_max = fmax(c->amp_max, 0.5 * (c->xmax[i] - c->xmin[i]));
+  c->amp_max = fmax(c->amp_max, cont_max_half_range(n, c->xmin, c->xmax));
   return branch_push(c->br, &pt, u, c->xmin, c->xmax, err);
 }
 
@@ -195,9 +189,7 @@ static size_t cy_count(void *vc) { return ((cy_ctx *)vc)->br->n; }
 static int cy_stop(void *vc, const double *u, char *why, size_t len) {
   cy_ctx *c = vc;
   const size_t n = c->n;
-  double amp = 0.0;
-  for (size_t i = 0; i < n; i++)
-    amp = fmax(amp, 0.5 * (c->xmax[i] - c->xmin[i]));
+  const double amp = cont_max_half_range(n, c->xmin, c->xmax);
   if (c->end_next) {
     snprintf(why, len, "%s", c->end_why);
     return 1;
@@ -461,14 +453,12 @@ shm_status shm_cont_cycles_from_orbit(const shm_params *ps, size_t ip, double lo
    * extrema), as the LP curves do: the scaled phase condition and arclength
    * of cycles from a Hopf point, without an eigenvector. */
   {
-    double F[NMAX + 1], tests[PAL_MAX_TESTS], amp[NMAX];
+    double F[NMAX + 1], tests[PAL_MAX_TESTS];
     for (size_t i = 0; i < n; i++)
       c.sx[i] = 1.0;
     if ((st = cy_eval(&c, u0, F, NULL, 1, tests, err)) != SHM_OK)
       goto done;
-    for (size_t i = 0; i < n; i++)
-      amp[i] = 0.5 * (c.xmax[i] - c.xmin[i]);
-    cont_state_scales(n, amp, c.sx);
+    cont_scales_from_range(n, c.xmin, c.xmax, c.sx);
   }
   double scale[NMAX + 2];
   pal_problem pb;

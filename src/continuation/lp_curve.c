@@ -169,12 +169,7 @@ static double wAv(size_t na, const double *A, const double *w, const double *v) 
   return s;
 }
 
-static double state_amp(const lp_ctx *c) {
-  double a = 0.0;
-  for (size_t i = 0; i < c->n; i++)
-    a = fmax(a, 0.5 * (c->xmax[i] - c->xmin[i]));
-  return a;
-}
+static double state_amp(const lp_ctx *c) { return cont_max_half_range(c->n, c->xmin, c->xmax); }
 
 static shm_status lp_eval(void *vc, const double *u, double *F, double *J, int full,
                           double *tests, shm_error *err) {
@@ -253,13 +248,8 @@ static void lp_reference(void *vc, const double *u, double *t) {
   lp_ctx *c = vc;
   const size_t n = c->n;
   cont_params(c->ps, 2, c->idx, u + n + 1, c->p);
-  memcpy(c->ref_x, u, n * sizeof *c->ref_x);
-  double f[NMAX];
-  if (shm_model_rhs_at(c->m, 0.0, u, c->p, f) != 0)
+  if (cont_phase_reference(c->m, c->p, n, u, c->sx, c->ref_x, c->ref_g, t) != 0)
     return;
-  for (size_t i = 0; i < n; i++)
-    c->ref_g[i] = f[i] / (c->sx[i] * c->sx[i]);
-  cont_phase_project(n, f, c->ref_g, t);
   double nv = 0.0, nw = 0.0;
   for (size_t i = 0; i <= n; i++) {
     nv += c->v[i] * c->v[i];
@@ -334,13 +324,9 @@ static void note_small(const lp_ctx *c, int mx, char *why, size_t len) {
 /* The phase reference at the cycle u. */
 static shm_status lp_set_reference(lp_ctx *c, const double *u, shm_error *err) {
   const size_t n = c->n;
-  double f[NMAX];
   cont_params(c->ps, 2, c->idx, u + n + 1, c->p);
-  memcpy(c->ref_x, u, n * sizeof *c->ref_x);
-  if (shm_model_rhs_at(c->m, 0.0, u, c->p, f) != 0)
+  if (cont_phase_reference(c->m, c->p, n, u, c->sx, c->ref_x, c->ref_g, NULL) != 0)
     return shm_error_set(err, SHM_ERHS, "LP curve: right-hand side failed at the start");
-  for (size_t i = 0; i < n; i++)
-    c->ref_g[i] = f[i] / (c->sx[i] * c->sx[i]);
   return SHM_OK;
 }
 
@@ -470,12 +456,10 @@ shm_status shm_cont_lp_curve(const shm_params *ps, size_t ip, double lo, double 
   shm_error e2;
   /* State scales from the fold cycle's half-ranges (one flow with extrema). */
   {
-    double xT[NMAX], amp[NMAX];
+    double xT[NMAX];
     if ((st = lp_flow(&c, x_lp, T_lp, u0 + n + 1, xT, NULL, 0, NULL, 1, err)) != SHM_OK)
       goto done;
-    for (size_t i = 0; i < n; i++)
-      amp[i] = 0.5 * (c.xmax[i] - c.xmin[i]);
-    cont_state_scales(n, amp, c.sx);
+    cont_scales_from_range(n, c.xmin, c.xmax, c.sx);
     for (size_t i = 0; i < n; i++)
       scale[i] = c.sx[i];
   }
