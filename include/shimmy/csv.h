@@ -73,6 +73,10 @@ typedef struct {
 
 shm_status shm_atomic_open(shm_atomic_file *af, const char *path, const char *mode,
                            shm_error *err);
+/* The same without a stream, for writers that open a file by name (PLplot):
+ * the file to write is shm_atomic_name(af), then commit or discard. */
+shm_status shm_atomic_reserve(shm_atomic_file *af, const char *path, shm_error *err);
+const char *shm_atomic_name(const shm_atomic_file *af);
 shm_status shm_atomic_commit(shm_atomic_file *af, shm_error *err);
 void shm_atomic_discard(shm_atomic_file *af);
 

@@ -49,9 +49,12 @@ void shm_format_double(char *buf, size_t len, double v) {
   snprintf(buf, len, "%.*s", (int)n, num);
 }
 
-shm_status shm_atomic_open(shm_atomic_file *af, const char *path, const char *mode,
-                           shm_error *err) {
+/* The temporary sibling of path, created (fd into *fd), or for a path that
+ * exists and is not a regular file, nothing (*fd = -1, af->direct). */
+static shm_status atomic_create(shm_atomic_file *af, const char *path, int *fd,
+                                shm_error *err) {
   memset(af, 0, sizeof *af);
+  *fd = -1;
   if (strlen(path) >= sizeof af->path)
     return shm_error_set(err, SHM_EINVAL, "%s: path too long", path);
   snprintf(af->path, sizeof af->path, "%s", path);
@@ -59,17 +62,29 @@ shm_status shm_atomic_open(shm_atomic_file *af, const char *path, const char *mo
   if (stat(path, &sb) == 0 && !S_ISREG(sb.st_mode)) {
     if (S_ISDIR(sb.st_mode))
       return shm_error_set(err, SHM_EINVAL, "%s: is a folder", path);
-    af->f = fopen(path, mode);
-    if (!af->f)
-      return shm_error_set(err, SHM_EIO, "%s: cannot open (%s)", path, strerror(errno));
     af->direct = 1;
     return SHM_OK;
   }
   snprintf(af->tmp, sizeof af->tmp, "%s.tmpXXXXXX", path);
-  const int fd = mkstemp(af->tmp);
-  if (fd < 0) {
+  *fd = mkstemp(af->tmp);
+  if (*fd < 0) {
     af->tmp[0] = '\0';
     return shm_error_set(err, SHM_EIO, "%s: cannot create the file (%s)", path, strerror(errno));
+  }
+  return SHM_OK;
+}
+
+shm_status shm_atomic_open(shm_atomic_file *af, const char *path, const char *mode,
+                           shm_error *err) {
+  int fd;
+  const shm_status st = atomic_create(af, path, &fd, err);
+  if (st != SHM_OK)
+    return st;
+  if (af->direct) {
+    af->f = fopen(path, mode);
+    if (!af->f)
+      return shm_error_set(err, SHM_EIO, "%s: cannot open (%s)", path, strerror(errno));
+    return SHM_OK;
   }
   af->f = fdopen(fd, mode);
   if (!af->f) {
@@ -81,19 +96,29 @@ shm_status shm_atomic_open(shm_atomic_file *af, const char *path, const char *mo
   return SHM_OK;
 }
 
+shm_status shm_atomic_reserve(shm_atomic_file *af, const char *path, shm_error *err) {
+  int fd;
+  const shm_status st = atomic_create(af, path, &fd, err);
+  if (st == SHM_OK && fd >= 0)
+    close(fd);
+  return st;
+}
+
+const char *shm_atomic_name(const shm_atomic_file *af) { return af->direct ? af->path : af->tmp; }
+
 shm_status shm_atomic_commit(shm_atomic_file *af, shm_error *err) {
-  if (!af->f)
-    return SHM_OK;
-  const int bad = ferror(af->f) != 0;
-  const int cl = fclose(af->f);
-  af->f = NULL;
-  if (bad || cl != 0) {
-    if (af->tmp[0])
-      remove(af->tmp);
-    af->tmp[0] = '\0';
-    return shm_error_set(err, SHM_EIO, "%s: write error", af->path);
+  if (af->f) {
+    const int bad = ferror(af->f) != 0;
+    const int cl = fclose(af->f);
+    af->f = NULL;
+    if (bad || cl != 0) {
+      if (af->tmp[0])
+        remove(af->tmp);
+      af->tmp[0] = '\0';
+      return shm_error_set(err, SHM_EIO, "%s: write error", af->path);
+    }
   }
-  if (af->direct)
+  if (af->direct || !af->tmp[0])
     return SHM_OK;
   /* mkstemp creates mode 0600; give the file the usual permissions. */
   (void)chmod(af->tmp, 0644);
@@ -102,7 +127,8 @@ shm_status shm_atomic_commit(shm_atomic_file *af, shm_error *err) {
    * the call, ~0.6 ms of the benchmark's ~8 ms (strace -T: 1.0-1.4 ms
    * against 0.4-0.5 ms for unlink + rename). The old file is only removed
    * once the new one is complete, so a failed run still leaves it intact;
-   * only between these two calls is there no file of that name. */
+   * only between these two calls is there no file of that name (and should
+   * the rename then fail, none at all). */
   if (unlink(af->path) != 0 && errno != ENOENT) {
     const int e = errno;
     remove(af->tmp);

@@ -7,6 +7,7 @@
  * first, because PLplot reports those on standard error or by prompting.
  */
 #include "shimmy/plot.h"
+#include "shimmy/csv.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -255,7 +256,8 @@ typedef struct {
 
 struct shm_plot {
   char *path;
-  char *tmp; /* temporary file while finishing, else NULL */
+  shm_atomic_file out; /* while finishing (reserved): the file PLplot writes, then path */
+  int reserved;
   const char *device;
   const char *format; /* "svg", "png", "pdf" */
   size_t rows, cols;
@@ -1493,7 +1495,7 @@ static void strip(char *s) {
   s[n - a] = '\0';
 }
 
-/* Renders the figure into plot->tmp on a PLplot stream of its own. */
+/* Renders the figure into its reserved file on a PLplot stream of its own. */
 static shm_status render(shm_plot *p, render_ctx *c, shm_error *err) {
   if (!device_available(p->device))
     return shm_error_set(err, SHM_EIO, "shm_plot_finish: %s: the PLplot device \"%s\" is not "
@@ -1506,7 +1508,7 @@ static shm_status render(shm_plot *p, render_ctx *c, shm_error *err) {
   char emsg[1024] = "";
   plsError(&ec, emsg);
   plsdev(p->device);
-  plsfnam(p->tmp);
+  plsfnam(shm_atomic_name(&p->out));
   plspage(0.0, 0.0, (PLINT)p->width, (PLINT)p->height, 0, 0);
   plscolbg(255, 255, 255);
   {
@@ -1539,10 +1541,13 @@ static shm_status render(shm_plot *p, render_ctx *c, shm_error *err) {
 
 /* Checks that the temporary file holds a complete figure of the format. */
 static shm_status check_output(const shm_plot *p, shm_error *err) {
-  FILE *f = fopen(p->tmp, "rb");
+  if (p->out.direct)
+    return SHM_OK; /* a device or a pipe (shm_atomic_reserve): nothing to read back */
+  const char *name = shm_atomic_name(&p->out);
+  FILE *f = fopen(name, "rb");
   if (!f)
     return shm_error_set(err, SHM_EIO, "shm_plot_finish: %s: cannot read back %s: %s", p->path,
-                         p->tmp, strerror(errno));
+                         name, strerror(errno));
   unsigned char head[512], tail[64];
   size_t nh = fread(head, 1, sizeof head, f);
   long size = -1;
@@ -1572,38 +1577,6 @@ static shm_status check_output(const shm_plot *p, shm_error *err) {
   return SHM_OK;
 }
 
-/* Creates an empty temporary file next to the target (so PLplot's own file
- * opening cannot fail, and prompt). */
-static shm_status make_temp(shm_plot *p, shm_error *err) {
-  char *dir = dir_of(p->path);
-  const char *slash = strrchr(p->path, '/');
-  const char *base = slash ? slash + 1 : p->path;
-  size_t n = (dir ? strlen(dir) : 0) + strlen(base) + 64;
-  p->tmp = malloc(n);
-  if (!dir || !p->tmp) {
-    free(dir);
-    free(p->tmp);
-    p->tmp = NULL;
-    return shm_error_set(err, SHM_ENOMEM, "shm_plot_finish: out of memory");
-  }
-  int fd = -1, e = 0;
-  for (int k = 0; k < 1000 && fd < 0; k++) {
-    snprintf(p->tmp, n, "%s/.%s.%ld.%d.tmp", dir, base, (long)getpid(), k);
-    fd = open(p->tmp, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    e = errno;
-    if (fd < 0 && e != EEXIST) break;
-  }
-  free(dir);
-  if (fd < 0) {
-    free(p->tmp);
-    p->tmp = NULL;
-    return shm_error_set(err, SHM_EIO, "shm_plot_finish: %s: cannot create a file there: %s",
-                         p->path, strerror(e));
-  }
-  close(fd);
-  return SHM_OK;
-}
-
 /* PLplot keeps global state: one figure renders at a time. */
 static pthread_mutex_t plot_lock = PTHREAD_MUTEX_INITIALIZER;
 
@@ -1626,19 +1599,19 @@ shm_status shm_plot_finish(shm_plot *plot, shm_error *err) {
   if (s == SHM_OK) {
     pthread_mutex_lock(&plot_lock);
     s = pl_load(plot->path, &e);
-    if (s == SHM_OK) s = make_temp(plot, &e);
+    /* an empty temporary next to the target (src/output/csv.c), so that
+     * PLplot's own opening of it by name cannot fail */
+    if (s == SHM_OK && (s = shm_atomic_reserve(&plot->out, plot->path, &e)) == SHM_OK)
+      plot->reserved = 1;
     if (s == SHM_OK) s = render(plot, &c, &e);
     pthread_mutex_unlock(&plot_lock);
   }
   ctx_free(&c);
   if (s == SHM_OK) s = check_output(plot, &e);
-  if (s == SHM_OK && rename(plot->tmp, plot->path) != 0)
-    s = shm_error_set(&e, SHM_EIO, "shm_plot_finish: cannot rename %s to %s: %s", plot->tmp,
-                      plot->path, strerror(errno));
-  if (plot->tmp) {
-    if (s != SHM_OK) unlink(plot->tmp);
-    free(plot->tmp);
-    plot->tmp = NULL;
+  if (s == SHM_OK) s = shm_atomic_commit(&plot->out, &e);
+  if (plot->reserved) {
+    if (s != SHM_OK) shm_atomic_discard(&plot->out);
+    plot->reserved = 0;
   }
   if (s != SHM_OK) {
     plot_fail(plot, s, "%s", e.msg);
@@ -1649,10 +1622,7 @@ shm_status shm_plot_finish(shm_plot *plot, shm_error *err) {
 
 void shm_plot_destroy(shm_plot *plot) {
   if (!plot) return;
-  if (plot->tmp) {
-    unlink(plot->tmp);
-    free(plot->tmp);
-  }
+  if (plot->reserved) shm_atomic_discard(&plot->out);
   for (size_t k = 0; k < plot->n_items; k++) item_free(&plot->items[k]);
   free(plot->items);
   if (plot->panels)
