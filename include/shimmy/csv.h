@@ -61,9 +61,9 @@ void shm_csv_abort(shm_csv *csv);
 void shm_format_double(char *buf, size_t len, double v);
 
 /* Atomic output of any file: open a temporary sibling of `path` for writing
- * and later commit (rename) or discard it. A `path` that exists and is not
- * a regular file (/dev/null, a pipe, a terminal) is written directly: it
- * cannot be replaced, and must not be. */
+ * and later commit (rename) or discard it. A `path` that exists and is
+ * neither a regular file nor a folder (/dev/null, a pipe, a terminal) is
+ * written directly: it cannot be replaced, and must not be. */
 typedef struct {
   char path[1024];
   char tmp[1040];

@@ -50,7 +50,8 @@ void shm_format_double(char *buf, size_t len, double v) {
 }
 
 /* The temporary sibling of path, created (fd into *fd), or for a path that
- * exists and is not a regular file, nothing (*fd = -1, af->direct). */
+ * exists and is neither a regular file nor a folder, nothing (*fd = -1,
+ * af->direct). A folder fails at the rename (shm_csv_open refuses it first). */
 static shm_status atomic_create(shm_atomic_file *af, const char *path, int *fd,
                                 shm_error *err) {
   memset(af, 0, sizeof *af);
@@ -59,9 +60,7 @@ static shm_status atomic_create(shm_atomic_file *af, const char *path, int *fd,
     return shm_error_set(err, SHM_EINVAL, "%s: path too long", path);
   snprintf(af->path, sizeof af->path, "%s", path);
   struct stat sb;
-  if (stat(path, &sb) == 0 && !S_ISREG(sb.st_mode)) {
-    if (S_ISDIR(sb.st_mode))
-      return shm_error_set(err, SHM_EINVAL, "%s: is a folder", path);
+  if (stat(path, &sb) == 0 && !S_ISREG(sb.st_mode) && !S_ISDIR(sb.st_mode)) {
     af->direct = 1;
     return SHM_OK;
   }
@@ -129,7 +128,7 @@ shm_status shm_atomic_commit(shm_atomic_file *af, shm_error *err) {
    * once the new one is complete, so a failed run still leaves it intact;
    * only between these two calls is there no file of that name (and should
    * the rename then fail, none at all). */
-  if (unlink(af->path) != 0 && errno != ENOENT) {
+  if (unlink(af->path) != 0 && errno != ENOENT && errno != EISDIR) { /* a folder: rename fails */
     const int e = errno;
     remove(af->tmp);
     af->tmp[0] = '\0';
@@ -178,6 +177,12 @@ shm_csv *shm_csv_open(const char *path, shm_error *err) {
     csv->out = stdout;
     csv->to_stdout = 1;
     return csv;
+  }
+  struct stat sb;
+  if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode)) {
+    free(csv);
+    shm_error_set(err, SHM_EINVAL, "%s: is a folder", path);
+    return NULL;
   }
   if (shm_atomic_open(&csv->af, path, "w", err) != SHM_OK) {
     free(csv);
