@@ -16,7 +16,7 @@ pkgs=(cmake make gcc g++ gfortran libc6-dev pkg-config libsundials-dev liblapack
       liblapack-dev libblas-dev libplplot-dev plplot-driver-cairo libinih-dev python3)
 for a in "$@"; do
   case "$a" in
-    --bench) pkgs+=(python3-scipy python3-numpy auto-07p hyperfine) ;;
+    --bench) pkgs+=(python3-scipy python3-numpy auto-07p hyperfine bc time) ;; # bc, time: bench/*.sh
     --report) pkgs+=(chromium) ;;
     *) echo "install-deps.sh: unknown option '$a' (expected --bench or --report)" >&2; exit 2 ;;
   esac
@@ -30,7 +30,10 @@ done
 
 echo "install-deps.sh: installing ${missing[*]}" >&2
 SUDO=""
-[ "$(id -u)" -ne 0 ] && SUDO="sudo"
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "install-deps.sh: to install ${missing[*]}, run as root or install sudo" >&2; exit 1; }
+  SUDO="sudo"
+fi
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

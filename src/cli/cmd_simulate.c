@@ -138,8 +138,7 @@ static int write_csv(const cli_common *common, const shm_params *ps, const char 
   write_csv_head(csv, ps, settings);
   const size_t w = 1 + h->nx + h->ny;
   for (size_t r = 0; r < h->n; r++) {
-    for (size_t j = 0; j < w; j++)
-      shm_csv_num(csv, h->rows[r * w + j]);
+    shm_csv_nums(csv, h->rows + r * w, w);
     shm_csv_end_row(csv);
   }
   return shm_csv_close(csv, &err) == SHM_OK ? CLI_OK : cli_report(&err);
