@@ -57,9 +57,10 @@ set_property(SOURCE src/output/plot.c APPEND PROPERTY COMPILE_DEFINITIONS
 target_include_directories(libshimmy SYSTEM PRIVATE ${PLPLOT_INCLUDE_DIRS})
 # Dependencies. SHIMMY_STATIC_DEPS (default ON) links the archives Debian
 # ships for SUNDIALS, LAPACKE/LAPACK/BLAS (with gfortran's runtime) and inih,
-# and libstdc++/libgcc statically: a process then maps 5 shared objects
-# instead of 26, which measured ~3x less process-start time
-# (docs/benchmarks.md). OFF: the shared libraries, as before.
+# and libstdc++/libgcc statically: a process then mapped 17 shared objects
+# instead of 28 (5 once PLplot was opened only for figures, and none in the
+# static `shimmy`), `shimmy models` 13.7 -> 7.7 ms CPU (docs/benchmarks.md,
+# session 1). OFF: the shared libraries, as before.
 option(SHIMMY_STATIC_DEPS "Link SUNDIALS, LAPACK, inih, libstdc++ statically" ON)
 if(SHIMMY_STATIC_DEPS)
   set(_shm_static_libs lapacke lapack blas inih)
@@ -124,7 +125,7 @@ endif()
 # The dynamic tool: with GCC, SHIMMY_LAZY_OPENMP (default ON) compiles the
 # pragmas but does not link libgomp: src/cli/omp_lazy.c opens it at the
 # first parallel loop, so the commands without one do not pay its loading
-# (~0.4 ms and ~10 page faults a process, measured). OFF, or another
+# (~0.4 ms and ~16 page faults a process, measured). OFF, or another
 # compiler: linked as usual. (The static `shimmy` links libgomp.a: nothing
 # to load, only its initialisation runs in every process: a read of
 # /sys/devices/system/cpu/possible and sched_getaffinity.)
