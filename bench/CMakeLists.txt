@@ -2,8 +2,10 @@
 add_executable(bench_sim bench_sim.c)
 target_compile_options(bench_sim PRIVATE ${SHIMMY_WARNINGS})
 target_link_libraries(bench_sim PRIVATE libshimmy)
-# Only the shared libraries it calls (SUNDIALS, libm), not PLplot, LAPACKE,
-# inih and OpenMP that libshimmy's other modules need: whole-process timing.
+# A dynamic program, unlike the static shimmy: with SHIMMY_STATIC_DEPS (the
+# default) its libraries are archives and PLplot is opened only for figures,
+# so it maps libc and libm (with --as-needed, nothing else if
+# SHIMMY_STATIC_DEPS=OFF brings shared ones): whole-process timing.
 target_link_options(bench_sim PRIVATE -Wl,--as-needed)
 
 add_executable(bench_dtoa bench_dtoa.c)
