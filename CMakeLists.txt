@@ -40,6 +40,9 @@ set_target_properties(libshimmy PROPERTIES OUTPUT_NAME shimmy)
 target_include_directories(libshimmy PUBLIC include PRIVATE src)
 target_compile_options(libshimmy PRIVATE $<$<COMPILE_LANGUAGE:C>:${SHIMMY_WARNINGS}>)
 target_compile_definitions(libshimmy PRIVATE SHIMMY_VERSION="${PROJECT_VERSION}")
+# The studies (src/study/) run their points in parallel with OpenMP. The
+# executables bring the runtime (linked, or loaded by src/cli/omp_lazy.c).
+target_compile_options(libshimmy PRIVATE ${OpenMP_C_FLAGS})
 # PLplot is not linked: src/output/plot.c opens it with dlopen when the first
 # figure is finished (processes that draw nothing map 12 fewer shared objects).
 # Its headers, and its soname and folder as found here, are all the build needs.

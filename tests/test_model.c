@@ -114,6 +114,50 @@ static void test_switching(const shm_model *m, const double *p) {
   CHECK_CLOSE(shm_somieski_aligning_moment(p, ag / 2), -2 * ag / M_PI, 1e-15, 0);
 }
 
+/* Every model's roles name a variable of the role's kind, in the unit the
+ * role is documented with (model.h), once each, with a sign of +-1. */
+static void test_roles(const shm_model *m) {
+  static const struct {
+    shm_role role;
+    const char *unit;
+  } units[] = {
+      {SHM_ROLE_SPEED, "m/s"},           {SHM_ROLE_TORSION_DAMPING, "N m s/rad"},
+      {SHM_ROLE_TORSION_STIFFNESS, "N m/rad"}, {SHM_ROLE_CASTER, "m"},
+      {SHM_ROLE_RELAXATION_LENGTH, "m"}, {SHM_ROLE_VERTICAL_LOAD, "N"},
+      {SHM_ROLE_TREAD_DAMPING, "N m^2/rad"}, {SHM_ROLE_FRICTION_MOMENT, "N m"},
+      {SHM_ROLE_INITIAL_TORSION, "rad"}, {SHM_ROLE_TORSION_ANGLE, "rad"},
+      {SHM_ROLE_TORSION_RATE, "rad/s"},  {SHM_ROLE_TYRE_DEFLECTION, "m"},
+      {SHM_ROLE_SLIP_ANGLE, "rad"},      {SHM_ROLE_SIDE_FORCE, "N"},
+  };
+  for (size_t i = 0; i < m->n_roles; i++) {
+    const shm_role_binding *b = &m->roles[i];
+    CHECK(shm_model_role_binding(m, b->role) == b); /* no role twice */
+    CHECK(b->sign == 1 || b->sign == -1);
+    const long j = shm_model_role(m, b->role);
+    CHECK(j >= 0);
+    if (j < 0) {
+      fprintf(stderr, "%s: role %s names '%s', which it does not have\n", m->name,
+              shm_role_label(b->role), b->name);
+      continue;
+    }
+    const char *unit = NULL;
+    switch (shm_role_kind_of(b->role)) {
+    case SHM_ROLE_KIND_PARAM: unit = m->params[j].unit; break;
+    case SHM_ROLE_KIND_STATE: unit = m->states[j].unit; break;
+    case SHM_ROLE_KIND_OUTPUT: unit = m->outputs[j].unit; break;
+    default: CHECK(0);
+    }
+    for (size_t u = 0; unit && u < sizeof units / sizeof units[0]; u++)
+      if (units[u].role == b->role && strcmp(unit, units[u].unit) != 0) {
+        CHECK(0);
+        fprintf(stderr, "%s: role %s: '%s' is in %s, expected %s\n", m->name,
+                shm_role_label(b->role), b->name, unit, units[u].unit);
+      }
+  }
+  CHECK(shm_model_role(m, SHM_ROLE_NONE) == -1);
+  CHECK(shm_role_kind_of(SHM_ROLE_PARAM_END_) == SHM_ROLE_KIND_NONE);
+}
+
 int main(void) {
   const shm_model *m = shm_model_find("somieski");
   CHECK(m != NULL);
@@ -131,6 +175,11 @@ int main(void) {
     CHECK(mi->rhs && mi->output && mi->n_states > 0 && mi->n_params <= SHM_MAX_PARAMS);
     CHECK(shm_model_find(mi->name) == mi);
     CHECK(mi->n_switch == 0 || (mi->switching && mi->switch_names));
+    test_roles(mi);
+    /* Every built-in model has the roles the studies need. */
+    CHECK(shm_model_role(mi, SHM_ROLE_SPEED) >= 0);
+    CHECK(shm_model_role(mi, SHM_ROLE_TORSION_ANGLE) >= 0);
+    CHECK(shm_model_role(mi, SHM_ROLE_TORSION_DAMPING) >= 0);
   }
   shm_params_destroy(ps);
   return check_summary("test_model");

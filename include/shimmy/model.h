@@ -107,6 +107,55 @@ typedef struct {
 typedef int (*shm_quasi_rhs_fn)(double t, const double *x, double *dx, const double *p,
                                 const double *gain);
 
+/* Roles: what a parameter, a state or an output means to the analyses, so
+ * that no analysis, command or report section has to know a model's names.
+ * A model declares the roles it has (shm_model.roles); an analysis asks for
+ * a role (shm_model_role) and, where the model has none, does without or
+ * says which role the model lacks. The first block names parameters, the
+ * second states, the third outputs (shm_role_kind). */
+typedef enum {
+  SHM_ROLE_NONE = 0,
+  /* parameters */
+  SHM_ROLE_SPEED,              /* forward (rolling) speed, m/s */
+  SHM_ROLE_TORSION_DAMPING,    /* torsional damping of the strut, N m s/rad */
+  SHM_ROLE_TORSION_STIFFNESS,  /* torsional stiffness of the strut, N m/rad */
+  SHM_ROLE_CASTER,             /* caster (trail) length, m */
+  SHM_ROLE_RELAXATION_LENGTH,  /* tyre relaxation length, m */
+  SHM_ROLE_VERTICAL_LOAD,      /* vertical load on the tyre, N */
+  SHM_ROLE_TREAD_DAMPING,      /* the tyre's tread-width moment coefficient kappa, N m^2/rad */
+  SHM_ROLE_FRICTION_MOMENT,    /* dry (Coulomb) friction moment of the torsional bearing, N m */
+  SHM_ROLE_INITIAL_TORSION,    /* initial torsion angle of a scenario start, rad */
+  SHM_ROLE_PARAM_END_,
+  /* states */
+  SHM_ROLE_TORSION_ANGLE = SHM_ROLE_PARAM_END_ + 1, /* torsion (yaw) angle of the wheel, rad */
+  SHM_ROLE_TORSION_RATE,       /* its rate, rad/s */
+  SHM_ROLE_TYRE_DEFLECTION,    /* lateral deflection of the tyre's contact point, m */
+  SHM_ROLE_STATE_END_,
+  /* outputs */
+  SHM_ROLE_SLIP_ANGLE = SHM_ROLE_STATE_END_ + 1, /* tyre slip angle, rad */
+  SHM_ROLE_SIDE_FORCE,         /* tyre side force, N */
+  SHM_ROLE_OUTPUT_END_
+} shm_role;
+
+typedef enum {
+  SHM_ROLE_KIND_NONE,
+  SHM_ROLE_KIND_PARAM,
+  SHM_ROLE_KIND_STATE,
+  SHM_ROLE_KIND_OUTPUT
+} shm_role_kind;
+
+/* A role of the model: the name of the parameter, state or output that
+ * plays it, and the sign that relates the model's value to the physical
+ * quantity the role names (+1: the same; -1: the model stores its negative,
+ * e.g. Somieski's restoring stiffness c < 0 and damping k < 0). */
+typedef struct {
+  shm_role role;
+  const char *name;
+  int sign;
+} shm_role_binding;
+
+struct shm_model_ext; /* model-specific extras (shimmy/model_ext.h) */
+
 typedef struct shm_model {
   const char *name;
   const char *description;
@@ -185,6 +234,15 @@ typedef struct shm_model {
    * gc[k (order + 1) + j]: the integrator finds crossings on these
    * polynomials and confirms them on `switching`; 0: it ignores gc. */
   int taylor_switching;
+
+  /* The roles the model has (see shm_role), n_roles entries; 0 and NULL:
+   * none, and the analyses that need a role refuse the model, naming it. */
+  size_t n_roles;
+  const shm_role_binding *roles;
+
+  /* Optional extras only this model has (closed forms, its block diagram,
+   * published statements to validate against): NULL for none. */
+  const struct shm_model_ext *ext;
 } shm_model;
 
 /* The registry. */
@@ -196,6 +254,16 @@ const shm_model *shm_model_find(const char *name); /* NULL if unknown */
 long shm_model_state_index(const shm_model *m, const char *name);
 long shm_model_param_index(const shm_model *m, const char *name);
 long shm_model_output_index(const shm_model *m, const char *name);
+
+/* The index (into params, states or outputs, by the role's kind) of the
+ * variable that plays `role` in m, or -1 if m has no such role. */
+long shm_model_role(const shm_model *m, shm_role role);
+/* The binding of `role` in m (name and sign), or NULL. */
+const shm_role_binding *shm_model_role_binding(const shm_model *m, shm_role role);
+/* What kind of variable a role names. */
+shm_role_kind shm_role_kind_of(shm_role role);
+/* A short name for messages and CSV notes, e.g. "forward speed". */
+const char *shm_role_label(shm_role role);
 
 /* The equilibrium (model's or the origin) into x[n_states]. */
 int shm_model_equilibrium(const shm_model *m, const double *p, double *x);

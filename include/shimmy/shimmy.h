@@ -15,6 +15,7 @@
 #include "shimmy/simulate.h"
 #include "shimmy/somieski.h"
 #include "shimmy/status.h"
+#include "shimmy/study.h"
 #include "shimmy/sweep.h"
 
 #endif

@@ -29,7 +29,8 @@ extern "C" {
   X(SHM_ENOCONV, 12, "iteration did not converge")                             \
   X(SHM_ELAPACK, 13, "LAPACK failure")                                         \
   X(SHM_EEVENT, 14, "event reached")                                           \
-  X(SHM_ENOTFOUND, 15, "nothing found")
+  X(SHM_ENOTFOUND, 15, "nothing found")                                       \
+  X(SHM_ECANCELED, 16, "cancelled by the caller")
 
 typedef enum {
 #define SHM_STATUS_ENUM(name, code, msg) name = code,

@@ -256,6 +256,23 @@ static int g5_rhs_quasi(double t, const double *x, double *dx, const double *p,
   return 0;
 }
 
+/* What the analyses need to know of this model's names (model.h, shm_role):
+ * stiffnesses and dampings are positive magnitudes here (sign +1). */
+static const shm_role_binding g5_roles[] = {
+    {SHM_ROLE_SPEED, "V", 1},
+    {SHM_ROLE_TORSION_DAMPING, "k_psi", 1},
+    {SHM_ROLE_TORSION_STIFFNESS, "c_psi", 1},
+    {SHM_ROLE_CASTER, "e", 1},
+    {SHM_ROLE_RELAXATION_LENGTH, "sigma", 1},
+    {SHM_ROLE_VERTICAL_LOAD, "Fz", 1},
+    {SHM_ROLE_TREAD_DAMPING, "kappa", 1},
+    {SHM_ROLE_TORSION_ANGLE, "psi", 1},
+    {SHM_ROLE_TORSION_RATE, "psi_dot", 1},
+    {SHM_ROLE_TYRE_DEFLECTION, "lambda", 1},
+    {SHM_ROLE_SLIP_ANGLE, "alpha", 1},
+    {SHM_ROLE_SIDE_FORCE, "Fy", 1},
+};
+
 const shm_model shm_model_gear5d = {
     .name = "gear5d",
     .description = "Thota, Krauskopf & Lowenberg 2009 nose gear: torsion and lateral "
@@ -279,4 +296,6 @@ const shm_model shm_model_gear5d = {
     .n_nonlin = 2,
     .nonlin = g5_nonlin,
     .rhs_quasi = g5_rhs_quasi,
+    .n_roles = sizeof g5_roles / sizeof g5_roles[0],
+    .roles = g5_roles,
 };

@@ -76,3 +76,52 @@ int shm_model_rhs_at(const shm_model *m, double t, const double *x, const double
   const unsigned mode = shm_model_initial_mode(m, t, xc, p);
   return m->rhs(t, xc, dx, p, mode);
 }
+
+shm_role_kind shm_role_kind_of(shm_role role) {
+  if (role > SHM_ROLE_NONE && role < SHM_ROLE_PARAM_END_)
+    return SHM_ROLE_KIND_PARAM;
+  if (role > SHM_ROLE_PARAM_END_ && role < SHM_ROLE_STATE_END_)
+    return SHM_ROLE_KIND_STATE;
+  if (role > SHM_ROLE_STATE_END_ && role < SHM_ROLE_OUTPUT_END_)
+    return SHM_ROLE_KIND_OUTPUT;
+  return SHM_ROLE_KIND_NONE;
+}
+
+const char *shm_role_label(shm_role role) {
+  switch (role) {
+  case SHM_ROLE_SPEED: return "forward speed";
+  case SHM_ROLE_TORSION_DAMPING: return "torsional damping";
+  case SHM_ROLE_TORSION_STIFFNESS: return "torsional stiffness";
+  case SHM_ROLE_CASTER: return "caster length";
+  case SHM_ROLE_RELAXATION_LENGTH: return "relaxation length";
+  case SHM_ROLE_VERTICAL_LOAD: return "vertical load";
+  case SHM_ROLE_TREAD_DAMPING: return "tread-width moment coefficient";
+  case SHM_ROLE_FRICTION_MOMENT: return "dry friction moment";
+  case SHM_ROLE_INITIAL_TORSION: return "initial torsion angle";
+  case SHM_ROLE_TORSION_ANGLE: return "torsion angle";
+  case SHM_ROLE_TORSION_RATE: return "torsion rate";
+  case SHM_ROLE_TYRE_DEFLECTION: return "tyre lateral deflection";
+  case SHM_ROLE_SLIP_ANGLE: return "slip angle";
+  case SHM_ROLE_SIDE_FORCE: return "side force";
+  default: return "no role";
+  }
+}
+
+const shm_role_binding *shm_model_role_binding(const shm_model *m, shm_role role) {
+  for (size_t i = 0; m && i < m->n_roles; i++)
+    if (m->roles[i].role == role)
+      return &m->roles[i];
+  return NULL;
+}
+
+long shm_model_role(const shm_model *m, shm_role role) {
+  const shm_role_binding *b = shm_model_role_binding(m, role);
+  if (!b)
+    return -1;
+  switch (shm_role_kind_of(role)) {
+  case SHM_ROLE_KIND_PARAM: return shm_model_param_index(m, b->name);
+  case SHM_ROLE_KIND_STATE: return shm_model_state_index(m, b->name);
+  case SHM_ROLE_KIND_OUTPUT: return shm_model_output_index(m, b->name);
+  default: return -1;
+  }
+}

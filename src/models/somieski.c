@@ -521,6 +521,25 @@ void shm_somieski_charpoly(const double *p, double a[3]) {
   a[0] = c[0] * c[4] - V * c[2];
 }
 
+/* What the analyses need to know of this model's names (model.h, shm_role):
+ * the paper's c, k and kappa are negative for a restoring stiffness and a
+ * damping (sign -1). */
+static const shm_role_binding somieski_roles[] = {
+    {SHM_ROLE_SPEED, "V", 1},
+    {SHM_ROLE_TORSION_DAMPING, "k", -1},
+    {SHM_ROLE_TORSION_STIFFNESS, "c", -1},
+    {SHM_ROLE_CASTER, "e", 1},
+    {SHM_ROLE_RELAXATION_LENGTH, "sigma", 1},
+    {SHM_ROLE_VERTICAL_LOAD, "Fz", 1},
+    {SHM_ROLE_TREAD_DAMPING, "kappa", -1},
+    {SHM_ROLE_FRICTION_MOMENT, "Md", 1},
+    {SHM_ROLE_TORSION_ANGLE, "psi", 1},
+    {SHM_ROLE_TORSION_RATE, "psi_dot", 1},
+    {SHM_ROLE_TYRE_DEFLECTION, "y1", 1},
+    {SHM_ROLE_SLIP_ANGLE, "alpha", 1},
+    {SHM_ROLE_SIDE_FORCE, "Fy", 1},
+};
+
 const shm_model shm_model_somieski = {
     .name = "somieski",
     .description = "Somieski 1997 nose gear: strut torsion, stretched-string tyre, "
@@ -546,4 +565,6 @@ const shm_model shm_model_somieski = {
     .rhs_quasi = somieski_rhs_quasi,
     .taylor = somieski_taylor,
     .taylor_switching = 1,
+    .n_roles = sizeof somieski_roles / sizeof somieski_roles[0],
+    .roles = somieski_roles,
 };

@@ -46,6 +46,24 @@ const shm_var_info lnd_outputs[SHM_LND_NOUTPUTS] = {
     [SHM_LND_OUT_ENERGY] = {"E_mech", "J", "mechanical energy of the conservative parts"},
 };
 
+/* What the analyses need to know of this model's names (model.h, shm_role):
+ * the Somieski sign convention (c, k, kappa negative: sign -1); the tyre
+ * roles name the mean of the two tyres, or the left one. */
+static const shm_role_binding lnd_roles[] = {
+    {SHM_ROLE_SPEED, "V", 1},
+    {SHM_ROLE_TORSION_DAMPING, "k", -1},
+    {SHM_ROLE_TORSION_STIFFNESS, "c", -1},
+    {SHM_ROLE_CASTER, "e", 1},
+    {SHM_ROLE_RELAXATION_LENGTH, "sigma", 1},
+    {SHM_ROLE_TREAD_DAMPING, "kappa", -1},
+    {SHM_ROLE_INITIAL_TORSION, "psi0", 1},
+    {SHM_ROLE_TORSION_ANGLE, "psi", 1},
+    {SHM_ROLE_TORSION_RATE, "psi_dot", 1},
+    {SHM_ROLE_TYRE_DEFLECTION, "y1_L", 1},
+    {SHM_ROLE_SLIP_ANGLE, "alpha", 1},
+    {SHM_ROLE_SIDE_FORCE, "Fy_L", 1},
+};
+
 const shm_model shm_model_landing = {
     .name = "landing",
     .description = "whole nose gear in a landing (Somieski Fig. 17): torsion, leg bending, "
@@ -71,4 +89,6 @@ const shm_model shm_model_landing = {
     .n_nonlin = LND_NNONLIN,
     .nonlin = lnd_nonlin,
     .rhs_quasi = lnd_rhs_quasi,
+    .n_roles = sizeof lnd_roles / sizeof lnd_roles[0],
+    .roles = lnd_roles,
 };
