@@ -6,7 +6,13 @@ foreach(src ${SHIMMY_UNIT_TESTS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
   target_compile_options(${name} PRIVATE ${SHIMMY_WARNINGS})
   target_link_libraries(${name} PRIVATE libshimmy OpenMP::OpenMP_C) # test_ode's threads
-  add_test(NAME ${name} COMMAND ${name})
+  if(name MATCHES "^test_study_") # the studies are checked against the CLI's CSV
+    add_test(NAME ${name} COMMAND ${name} $<TARGET_FILE:shimmy>)
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT
+      "OMP_NUM_THREADS=2;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+  else()
+    add_test(NAME ${name} COMMAND ${name})
+  endif()
 endforeach()
 
 file(GLOB SHIMMY_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.sh)
