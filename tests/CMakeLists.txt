@@ -40,3 +40,8 @@ if(SHIMMY_STATIC_TOOL)
   target_link_options(plot_off PRIVATE -static -no-pie ${SHIMMY_STATIC_LINK_OPTIONS})
   add_test(NAME plot_off COMMAND plot_off)
 endif()
+
+# The snapshot set: every command's outputs as recorded (tests/snapshot/).
+# Not under the sanitizers (a minute of real work, slower there).
+add_test(NAME cli_snapshot COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/snapshot/check.sh $<TARGET_FILE:shimmy>)
+set_tests_properties(cli_snapshot PROPERTIES LABELS snapshot)
