@@ -172,6 +172,11 @@ double shm_df_poly_eval(const shm_df_poly *poly, double A);
 shm_status shm_df_model_exact(const shm_model *model, size_t j, const double *p, double A,
                               double *N, shm_error *err);
 
+/* 1 if the describing function of nonlinearity j at parameters p is finite
+ * at A = 0 (the slope of its law at the origin), so that a polynomial in A
+ * can fit it; 0 where it is infinite there (a relay such as dry friction). */
+int shm_df_model_finite_at_zero(const shm_model *model, size_t j, const double *p);
+
 /* shm_df_poly_fit of the exact describing function of nonlinearity j of
  * `model` at parameters p (SI), over opt's range. */
 shm_status shm_df_model_poly_fit(const shm_model *model, size_t j, const double *p,

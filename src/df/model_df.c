@@ -62,6 +62,11 @@ shm_status shm_df_model_exact(const shm_model *model, size_t j, const double *p,
   return SHM_OK;
 }
 
+int shm_df_model_finite_at_zero(const shm_model *model, size_t j, const double *p) {
+  double N0;
+  return shm_df_model_exact(model, j, p, 0.0, &N0, NULL) == SHM_OK;
+}
+
 typedef struct {
   const shm_model *model;
   const double *p;
