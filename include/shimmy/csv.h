@@ -60,6 +60,13 @@ void shm_csv_abort(shm_csv *csv);
  * but the analyses never emit them (they report the failure instead). */
 void shm_format_double(char *buf, size_t len, double v);
 
+/* The parameter table of ps (the CSV of `shimmy params`; path NULL or "-":
+ * standard output): a comment with the version and the model, then the
+ * columns name, value (display units), unit, source (default, derived,
+ * FILE:LINE or --set), range (valid values in interval notation, e.g.
+ * "(0; inf)"), symbol, description, a row per parameter in the model's order. */
+shm_status shm_params_write_csv(const shm_params *ps, const char *path, shm_error *err);
+
 /* Atomic output of any file: open a temporary sibling of `path` for writing
  * and later commit (rename) or discard it. A `path` that exists and is
  * neither a regular file nor a folder (/dev/null, a pipe, a terminal) is

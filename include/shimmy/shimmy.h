@@ -16,6 +16,8 @@
 #include "shimmy/somieski.h"
 #include "shimmy/status.h"
 #include "shimmy/study.h"
+#include "shimmy/study_critical.h"
+#include "shimmy/study_eig.h"
 #include "shimmy/sweep.h"
 
 #endif
