@@ -17,7 +17,7 @@
 #define CP_MAX 16
 
 /* c[0..n]: det(lambda I - A) = sum c[i] lambda^i, c[n] = 1. A row-major. */
-static void cp_charpoly(size_t n, const double *A, long double *c) {
+static inline void cp_charpoly(size_t n, const double *A, long double *c) {
   long double M[CP_MAX * CP_MAX], AM[CP_MAX * CP_MAX];
   memset(M, 0, sizeof M);
   for (size_t i = 0; i < n; i++)
@@ -42,7 +42,7 @@ static void cp_charpoly(size_t n, const double *A, long double *c) {
   }
 }
 
-static long double complex cp_eval(size_t n, const long double *c, long double complex z,
+static inline long double complex cp_eval(size_t n, const long double *c, long double complex z,
                                    long double complex *dp) {
   long double complex p = c[n], d = 0.0L;
   for (size_t i = n; i-- > 0;) {
@@ -55,7 +55,7 @@ static long double complex cp_eval(size_t n, const long double *c, long double c
 }
 
 /* The n roots of the monic polynomial c into re[], im[] (unsorted). */
-static void cp_roots(size_t n, const long double *c, double *re, double *im) {
+static inline void cp_roots(size_t n, const long double *c, double *re, double *im) {
   long double complex z[CP_MAX];
   long double R = 0.0L; /* Fujiwara's bound on the roots' moduli */
   for (size_t k = 1; k <= n; k++) {
@@ -98,7 +98,7 @@ static void cp_roots(size_t n, const long double *c, double *re, double *im) {
 
 /* The largest distance from each of (re, im)[n] to the nearest unused of
  * (re2, im2)[n] (a greedy one-to-one matching), relative to scale. */
-static double cp_match(size_t n, const double *re, const double *im, const double *re2,
+static inline double cp_match(size_t n, const double *re, const double *im, const double *re2,
                        const double *im2, double scale) {
   int used[CP_MAX] = {0};
   double worst = 0.0;
