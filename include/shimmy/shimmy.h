@@ -9,6 +9,7 @@
 #include "shimmy/landing.h"
 #include "shimmy/linear.h"
 #include "shimmy/model.h"
+#include "shimmy/model_ext.h"
 #include "shimmy/ode.h"
 #include "shimmy/orbit.h"
 #include "shimmy/params.h"

@@ -1,5 +1,5 @@
 /* somieski.h: closed forms of the simple nose-gear model (MODEL.md sections
- * 1-2), used as independent checks of the general numerical routes. */
+ * 1-3), used as independent checks of the general numerical routes. */
 #ifndef SHIMMY_SOMIESKI_H
 #define SHIMMY_SOMIESKI_H
 
@@ -105,6 +105,39 @@ double shm_somieski_omega39(const double *p);
  * A^2 = (G* - Fz (cMa - e cFa))/(Fz q), G* = k'(V^2 + sigma^2 w^2)/(sigma V),
  * k' = k + kappa/V. Returns A [rad], or NAN where A^2 < 0 (no cycle). */
 double shm_somieski_alpha40(const double *p, double q);
+
+/* ---- Closed-form stability boundaries (MODEL.md s. 3; src/models/somieski_boundary.c).
+ * With lambda^3 + a2 lambda^2 + a1 lambda + a0 (shm_somieski_charpoly) the
+ * complex-root boundary is a2 a1 = a0 with omega^2 = a1 > 0, the real-root
+ * boundary a0 = 0. Multiplied by sigma^2 Iz^2 V these are the quadratics of
+ * MODEL.md s. 3, verified symbolically: they are exact as printed. A root
+ * with a1 <= 0 satisfies a2 a1 = a0 but is no lambda = i omega point (the
+ * roots are -a2 and +-sqrt(-a1): a real pair, one unstable); the large
+ * positive root of the k quadratic is of this kind. */
+
+/* A root of a closed-form quadratic: the value (SI), omega = sqrt(a1) and
+ * valid = 1 if a1 > 0 (a true boundary point), else omega = 0, valid = 0. */
+typedef struct {
+  double value, omega;
+  int valid;
+} shm_somieski_root;
+
+/* Coefficients: b[0] k^2 + b[1] k + b[2] (k-V plane, all but k from p) and
+ * A[0] e^2 + A[1] e + A[2] (e-V plane, all but e from p). */
+void shm_somieski_kv_coeffs(const double *p, double b[3]);
+void shm_somieski_ev_coeffs(const double *p, double A[3]);
+
+/* Real roots of the quadratics at p, ascending, into r[2]; returns how many
+ * (0, 1 or 2). validity from a1 at each root. */
+int shm_somieski_boundary_k(const double *p, shm_somieski_root r[2]);
+int shm_somieski_boundary_e(const double *p, shm_somieski_root r[2]);
+
+/* The real-root boundary in the e-V plane: e = (cMa Fz + c) / (cFa Fz). */
+double shm_somieski_real_boundary_e(const double *p);
+
+/* The model's extension table (model_ext.h; shm_model_somieski.ext): the
+ * closed forms above in the (V, k) and (V, e) planes. */
+extern const struct shm_model_ext shm_somieski_ext;
 
 #ifdef __cplusplus
 }

@@ -567,4 +567,5 @@ const shm_model shm_model_somieski = {
     .taylor_switching = 1,
     .n_roles = sizeof somieski_roles / sizeof somieski_roles[0],
     .roles = somieski_roles,
+    .ext = &shm_somieski_ext,
 };

@@ -31,7 +31,7 @@ export PYTHONPATH="$TMP"
 expect_status 0 "boundary V-e" -- "$SHIMMY" boundary --x V=0:180 --y e=-0.5:0.5 --family c=-50000,-100000,-150000 --out "$TMP/ve.csv" --plot "$TMP/ve.svg"
 grep -q "^shimmy: note: --x V=0:180: V must be > 0" "$TMP/stderr" && ok || bad "clipping note on stderr"
 expect_contains "$TMP/ve.csv" "family,kind,branch,point,V,e,omega,normal_x,normal_y,n_unstable_lo,n_unstable_hi" "boundary header"
-expect_contains "$TMP/ve.csv" "# note: --x V=0:180: V must be > 0" "clipping note in the CSV"
+expect_contains "$TMP/ve.csv" "# note: V must be > 0 (m/s); the box is clipped to V = 0.18:180" "clipping note in the CSV"
 [ -s "$TMP/ve.svg" ] && ok || bad "boundary figure"
 python3 - "$TMP/ve.csv" <<'PY' && ok || bad "V-e points against the characteristic polynomial"
 import sys, math
@@ -145,7 +145,7 @@ expect_error "'V' is already the x axis" "family equals x" -- "$SHIMMY" boundary
 expect_error "'e' is already the y axis" "family equals y" -- "$SHIMMY" boundary --x V=1:90 --y e=-0.5:0.5 --family e=1,2 --out "$TMP/bad.csv"
 expect_no_file "$TMP/bad.csv" "family equals y"
 expect_error "required" "missing --y" -- "$SHIMMY" boundary --x V=1:90
-expect_error "closed-form needs --x V" "closed form in another plane" -- "$SHIMMY" boundary --x V=1:90 --y c=-2e5:-1e4 --closed-form
+expect_error "closed forms only in the (x, y) planes (V, k), (V, e)" "closed form in another plane" -- "$SHIMMY" boundary --x V=1:90 --y c=-2e5:-1e4 --closed-form
 expect_error "no parameter 'kk'" "critical unknown solve" -- "$SHIMMY" critical --require-stable V=0:90 --solve kk=-1:0
 expect_error "same parameter 'V'" "critical same parameter" -- "$SHIMMY" critical --require-stable V=0:90 --solve V=1:2
 expect_error "empty or inverted" "critical inverted range" -- "$SHIMMY" critical --range V=50:10

@@ -1,5 +1,6 @@
-/* somieski_closed.c: closed-form stability boundaries of the somieski model
- * (MODEL.md s. 3), an independent route to check the numerical ones.
+/* somieski_boundary.c: closed-form stability boundaries of the somieski model
+ * (MODEL.md s. 3), an independent route to check the numerical ones, offered
+ * to the analyses through the model's extension table (model_ext.h).
  *
  * lambda^3 + a2 lambda^2 + a1 lambda + a0 has lambda = i omega iff
  * a0 = a2 omega^2 and omega^2 = a1, i.e. a2 a1 - a0 = 0 with a1 > 0.
@@ -9,7 +10,7 @@
  * quadratic formula q = -(b + sign(b) sqrt(D)) / 2, roots q/a and c/q. */
 #include <math.h>
 
-#include "shimmy/boundary.h"
+#include "shimmy/model_ext.h"
 #include "shimmy/somieski.h"
 
 void shm_somieski_kv_coeffs(const double *p, double b[3]) {
@@ -96,3 +97,53 @@ int shm_somieski_boundary_e(const double *p, shm_somieski_root r[2]) {
 double shm_somieski_real_boundary_e(const double *p) {
   return (p[SHM_SOM_CMA] * p[SHM_SOM_FZ] + p[SHM_SOM_C]) / (p[SHM_SOM_CFA] * p[SHM_SOM_FZ]);
 }
+
+/* --- The extension table ---------------------------------------------------- */
+
+static const char *const spurious_note =
+    "spurious: a1 < 0, no lambda = i*omega (real pair +-sqrt(-a1))";
+
+/* The roots of a quadratic as points of branches 1 (lower) and 2 (upper). */
+static size_t quadratic_points(int n, const shm_somieski_root r[2],
+                               shm_closed_boundary_point *out) {
+  for (int q = 0; q < n; q++) {
+    out[q].y = r[q].value;
+    out[q].omega = r[q].omega;
+    out[q].real_root = 0;
+    out[q].branch = q + 1;
+    out[q].valid = r[q].valid;
+    out[q].note = r[q].valid ? (q == 0 ? "lower root" : "upper root") : spurious_note;
+  }
+  return (size_t)n;
+}
+
+static size_t kv_points(const double *p, shm_closed_boundary_point *out) {
+  shm_somieski_root r[2];
+  return quadratic_points(shm_somieski_boundary_k(p, r), r, out);
+}
+
+/* The complex-root quadratic's roots, then the real-root line as branch 3. */
+static size_t ev_points(const double *p, shm_closed_boundary_point *out) {
+  shm_somieski_root r[2];
+  const size_t n = quadratic_points(shm_somieski_boundary_e(p, r), r, out);
+  shm_closed_boundary_point *pt = &out[n];
+  pt->y = shm_somieski_real_boundary_e(p);
+  pt->omega = 0.0;
+  pt->real_root = 1;
+  pt->branch = 3;
+  pt->valid = 1;
+  pt->note = "real root: e = (cMa Fz + c)/(cFa Fz)";
+  return n + 1;
+}
+
+static const shm_closed_boundary_plane somieski_planes[] = {
+    {SHM_ROLE_SPEED, SHM_ROLE_TORSION_DAMPING, "closed form: b1 k^2 + b2 k + b3 = 0", 2,
+     kv_points},
+    {SHM_ROLE_SPEED, SHM_ROLE_CASTER,
+     "closed form: A2 e^2 + A1 e + A0 = 0 and e = (cMa Fz + c)/(cFa Fz)", 3, ev_points},
+};
+
+const struct shm_model_ext shm_somieski_ext = {
+    .n_closed_boundaries = sizeof somieski_planes / sizeof somieski_planes[0],
+    .closed_boundaries = somieski_planes,
+};
