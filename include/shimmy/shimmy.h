@@ -17,6 +17,7 @@
 #include "shimmy/somieski.h"
 #include "shimmy/status.h"
 #include "shimmy/study.h"
+#include "shimmy/study_boundary.h"
 #include "shimmy/sweep.h"
 
 #endif
