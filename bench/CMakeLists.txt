@@ -2,10 +2,8 @@
 add_executable(bench_sim bench_sim.c)
 target_compile_options(bench_sim PRIVATE ${SHIMMY_WARNINGS})
 target_link_libraries(bench_sim PRIVATE libshimmy)
-# A dynamic program, unlike the static shimmy: with SHIMMY_STATIC_DEPS (the
-# default) its libraries are archives and PLplot is opened only for figures,
-# so it maps libc and libm (with --as-needed, nothing else if
-# SHIMMY_STATIC_DEPS=OFF brings shared ones): whole-process timing.
+# Whole-process timing: with --as-needed it maps only the shared libraries
+# the simulation calls (libc, libm, libstdc++ ...), not PLplot or LAPACK.
 target_link_options(bench_sim PRIVATE -Wl,--as-needed)
 
 add_executable(bench_dtoa bench_dtoa.c)

@@ -6,14 +6,10 @@
 # Called by the Makefile; safe to run again (it does nothing when all is there).
 set -euo pipefail
 
-# The static links (CMakeLists.txt: SHIMMY_STATIC_DEPS, SHIMMY_STATIC_EXE) need
-# archives by name, so their packages are named here rather than left to
-# dependencies: libc6-dev (libc.a; with --no-install-recommends gcc does not
-# bring it), libblas-dev and liblapack-dev (libblas.a, liblapack.a; liblapacke-dev
-# is content with any BLAS/LAPACK, e.g. OpenBLAS, which has no such archives),
-# gfortran (libgfortran.a).
-pkgs=(cmake make gcc g++ gfortran libc6-dev pkg-config libsundials-dev liblapacke-dev
-      liblapack-dev libblas-dev libplplot-dev plplot-driver-cairo libinih-dev python3)
+# The C library's headers come with g++ (libstdc++-dev), BLAS and LAPACK with
+# liblapacke-dev; plplot-driver-cairo draws the PNG and PDF figures.
+pkgs=(cmake make gcc g++ pkg-config libsundials-dev liblapacke-dev
+      libplplot-dev plplot-driver-cairo libinih-dev python3)
 for a in "$@"; do
   case "$a" in
     --bench) pkgs+=(python3-scipy python3-numpy auto-07p hyperfine bc time) ;; # bc, time: bench/*.sh

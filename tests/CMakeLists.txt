@@ -20,17 +20,3 @@ foreach(src ${SHIMMY_CLI_TESTS})
     set_tests_properties(cli_${name} PROPERTIES LABELS slow)
   endif()
 endforeach()
-
-# The static shimmy (SHIMMY_STATIC_EXE): the hand-over of figures to its
-# dynamic twin, and its own plot module, which must refuse figures cleanly.
-if(SHIMMY_STATIC_TOOL)
-  add_test(NAME cli_static_exe COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/static/static_exe.sh
-           $<TARGET_FILE:shimmy> ${CMAKE_CURRENT_SOURCE_DIR} $<TARGET_FILE:shimmy-plot>)
-  set_tests_properties(cli_static_exe PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
-  add_executable(plot_off static/plot_off.c)
-  target_include_directories(plot_off PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_options(plot_off PRIVATE ${SHIMMY_WARNINGS})
-  target_link_libraries(plot_off PRIVATE shimmy_plot_off libshimmy)
-  target_link_options(plot_off PRIVATE -static -no-pie ${SHIMMY_STATIC_LINK_OPTIONS})
-  add_test(NAME plot_off COMMAND plot_off)
-endif()

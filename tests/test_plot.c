@@ -316,34 +316,6 @@ static shm_status example_figure(const char *path, shm_error *err) {
 
 /* ------------------------------------------------------------------ tests */
 
-/* PLplot is opened on the first finish (src/output/plot.c): a library that
- * cannot be loaded fails the figure with SHM_EIO naming it and leaves no
- * file; the next figure, with the library available, is drawn. Runs first,
- * before any figure has loaded PLplot. */
-static void test_plplot_missing(void) {
-  shm_error err;
-  const char *path = path_in(tmpdir, "noplplot.svg");
-  CHECK(setenv("SHIMMY_PLPLOT_LIB", "/nonexistent/libplplot.so.17", 1) == 0);
-  shm_plot *p = shm_plot_create(path, 1, 1, &err);
-  CHECK(p != NULL);
-  shm_plot_panel(p, NULL);
-  CHECK_STATUS(shm_plot_finish(p, &err), SHM_EIO);
-  CHECK_CONTAINS(err.msg, path);
-  CHECK_CONTAINS(err.msg, "cannot load PLplot");
-  CHECK_CONTAINS(err.msg, "/nonexistent/libplplot.so.17");
-  CHECK_CONTAINS(err.msg, "SHIMMY_PLPLOT_LIB");
-  shm_plot_destroy(p);
-  CHECK_EQ_SIZE(dir_entries(tmpdir), 0);
-  CHECK(unsetenv("SHIMMY_PLPLOT_LIB") == 0);
-  p = shm_plot_create(path, 1, 1, &err);
-  CHECK(p != NULL);
-  shm_plot_panel(p, NULL);
-  CHECK_STATUS(shm_plot_finish(p, &err), SHM_OK);
-  shm_plot_destroy(p);
-  CHECK(file_exists(path));
-  unlink(path);
-}
-
 static void test_svg_line(void) {
   const char *path = path_in(tmpdir, "line.svg");
   shm_error err;
@@ -836,7 +808,6 @@ int main(int argc, char **argv) {
     perror("mkdtemp");
     return 1;
   }
-  test_plplot_missing();
   test_svg_line();
   test_png_size();
   test_pdf();

@@ -244,11 +244,9 @@ shm_status shm_plot_contour(shm_plot *plot, size_t nx, size_t ny,
  * stay blank. Call once; the handle must still be destroyed.
  * Returns SHM_OK; the first error of an adding function if there was one;
  * SHM_EINVAL when already finished; SHM_EIO when the temporary file cannot
- * be created or renamed, PLplot cannot be loaded or produced no output (the
+ * be created or renamed, PLplot lacks the device or produced no output (the
  * message names the path and the reason); SHM_ENOMEM. err (if non-NULL) gets
- * the message. PLplot is loaded (dlopen) by the first finish in the process,
- * so programs that draw nothing never map it: $SHIMMY_PLPLOT_LIB if set,
- * else the PLplot library the build was configured with. */
+ * the message. */
 shm_status shm_plot_finish(shm_plot *plot, shm_error *err);
 
 /* The message of the handle's first error ("" if none). Owned by the

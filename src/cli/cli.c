@@ -248,10 +248,6 @@ int cli_check_out_path(const char *path) {
   return CLI_OK;
 }
 
-int cli_draws_figures(const cli_command *cmd, const cli_common *common) {
-  return cmd->draws_figures || (cmd->uses_plot && common->plot != NULL);
-}
-
 void cli_apply_threads(const cli_common *common) {
   if (common->threads > 0)
     omp_set_num_threads(common->threads);

@@ -48,7 +48,6 @@ typedef struct {
   const cli_option *options; /* terminated by {NULL} */
   int (*run)(const cli_common *common, const cli_args *args);
   int uses_plot; /* accepts --plot */
-  int draws_figures; /* draws figures without --plot (report: runs commands with it) */
 } cli_command;
 
 /* Print "shimmy: <message>" on standard error; return `code`. */
@@ -88,15 +87,6 @@ int cli_check_out_path(const char *path);
 
 /* Apply --threads (OpenMP). */
 void cli_apply_threads(const cli_common *common);
-
-/* Whether this run of cmd draws a figure (--plot, or a command that always
- * draws): the static shimmy hands such runs to its dynamic twin. */
-int cli_draws_figures(const cli_command *cmd, const cli_common *common);
-/* The static shimmy only (src/cli/twin.c): execv the dynamic twin with the
- * same arguments; returns only on failure, with the message printed, and
- * CLI_USAGE (CLI_FAIL if the environment cannot be set); nothing has been
- * written. */
-int cli_exec_twin(char **argv);
 
 /* Integrator options shared by commands that simulate: --method, --rtol,
  * --atol. The option entries, and their parsing into method + options. */

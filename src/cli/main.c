@@ -55,11 +55,6 @@ int main(int argc, char **argv) {
       rc = cli_check_plot_path(common.plot);
     if (rc != CLI_OK)
       return rc;
-#ifdef SHIMMY_STATIC_TOOL
-    /* No PLplot in this static executable: figures are drawn by its twin. */
-    if (cli_draws_figures(cmd, &common))
-      return cli_exec_twin(argv);
-#endif
     cli_apply_threads(&common);
     return cmd->run(&common, &args);
   }

@@ -307,5 +307,4 @@ const cli_command cli_cmd_report = {
     .options = report_options,
     .run = run_report,
     .uses_plot = 0,
-    .draws_figures = 1,
 };
