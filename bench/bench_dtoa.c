@@ -14,7 +14,7 @@
 #include <time.h>
 
 /* The library's digit writer (as src/output/csv.c declares it): the text
- * of a finite v into buf[48] without a terminating zero, its length. */
+ * of a finite v into buf[32] without a terminating zero, its length. */
 int shm_dtoa_shortest(double v, char *buf);
 
 int main(int argc, char **argv) {

@@ -11,8 +11,10 @@
 #include "check.h"
 #include "shimmy/csv.h"
 
-/* From the to_chars formatter this one replaced (byte-identical on 10^8
- * random doubles when it was written). */
+/* Python's repr(float.fromhex(...)) (CPython 3.11: David Gay's shortest
+ * round trip, an implementation independent of to_chars), its digits laid
+ * out by the rule above: "1e-07" -> "1e-7", "100.0" -> "100",
+ * "1.2345678901234568e+20" -> "123456789012345680000". */
 static const struct {
   double v;
   const char *text;
@@ -132,7 +134,7 @@ int main(void) {
   CHECK(strcmp(buf, "nan") == 0);
   shm_format_double(buf, sizeof buf, -INFINITY);
   CHECK(strcmp(buf, "-inf") == 0);
-  /* the smallest subnormals (a path of their own), then random doubles:
+  /* the smallest subnormals (the widest rounding intervals), then random doubles:
    * any bits, subnormals, and the plain range 1e-6 .. 1e21 */
   for (uint64_t t = 1; t < 4096; t++) {
     double v;

@@ -15,7 +15,7 @@
  * each fresh 4 KiB page a process touches costs about as much as a write()
  * of it here, so a large buffer is slower than a few more system calls. */
 #define CSV_BUF 16384
-#define NUM_MAX 48 /* room for a number (dtoa.cc: the text is <= 25, it writes up to 42) */
+#define NUM_MAX 32 /* room for a number (dtoa.cc: the text is <= 25 characters) */
 
 struct shm_csv {
   shm_atomic_file af;
@@ -27,8 +27,8 @@ struct shm_csv {
   char buf[CSV_BUF];
 };
 
-/* Implemented in dtoa.cc (Schubfach, shortest round-trip): the text of a
- * finite v into buf[48], without a terminating zero; its length, or -1. */
+/* Implemented in dtoa.cc (std::to_chars, shortest round-trip): the text of a
+ * finite v into buf[32], without a terminating zero; its length, or -1. */
 int shm_dtoa_shortest(double v, char *buf);
 
 /* The text of v into p[NUM_MAX] (no terminating zero); its length. */
