@@ -7,7 +7,7 @@
  * h1 = (0.01 / max(d1, d2))^(1/order); the step is min(100 h0, h1, h_max). */
 #include <math.h>
 
-#include "ode/method.h"
+#include "ode/rk.h"
 
 int shm_rk_first_step(const shm_system *sys, double t, const double *x, const double *f0,
                       double rtol, double atol, double h_max, int order, double *y,

@@ -54,25 +54,6 @@ extern const shm_ode_method shm_ode_taylor;
 extern const shm_ode_method shm_ode_cvode_bdf;
 extern const shm_ode_method shm_ode_cvode_adams;
 
-/* A rejected trial step [t, t + h] from x0 (derivative f0) to x1 (derivative
- * f1, or an approximation of it) that crosses a switching surface (a strict
- * sign change of some g_i between the ends) most likely failed for the kink
- * there, not for its length. Returns the fraction of h at the first crossing
- * (located to 1e-6 on the cubic Hermite interpolant of the trial, Illinois
- * on each crossing g_i), or 1 if no surface is crossed. Scratch: xs[n],
- * g0, g1, gs[n_switch]. */
-double shm_ode_surface_fraction(const shm_system *sys, double t, double h, const double *x0,
-                                const double *f0, const double *x1, const double *f1,
-                                double *xs, double *g0, double *g1, double *gs);
-
-/* The starting step size of an explicit Runge-Kutta method of the given
- * order (first_step.c); f0 = f(t, x); y and f1 are n-vectors of scratch;
- * nfev counts the evaluation. Returns the rhs status (< 0 fatal; > 0: h_out
- * is the trial step, to be shrunk by the caller). */
-int shm_rk_first_step(const shm_system *sys, double t, const double *x, const double *f0,
-                      double rtol, double atol, double h_max, int order, double *y,
-                      double *f1, long *nfev, double *h_out);
-
 /* 1 if all n values are finite. */
 int shm_ode_all_finite(const double *x, size_t n);
 

@@ -2,7 +2,6 @@
 #include <math.h>
 #include <string.h>
 
-#include "core/illinois.h"
 #include "ode/method.h"
 
 static const shm_ode_method *const methods[] = {
@@ -41,43 +40,4 @@ int shm_ode_all_finite(const double *x, size_t n) {
     if (!isfinite(x[i]))
       return 0;
   return 1;
-}
-
-/* g_k at fraction s of the trial, on the cubic Hermite interpolant
- * x(s) = (1-s)^2 (1+2s) x0 + s^2 (3-2s) x1 + s (1-s)^2 h f0 - s^2 (1-s) h f1. */
-static double hermite_g(const shm_system *sys, double t, double h, const double *x0,
-                        const double *f0, const double *x1, const double *f1, double s,
-                        double *xs, double *gs, size_t k) {
-  const double s1 = 1.0 - s;
-  const double a0 = s1 * s1 * (1 + 2 * s), a1 = s * s * (3 - 2 * s);
-  const double b0 = h * s * s1 * s1, b1 = -h * s * s * s1;
-  for (size_t i = 0; i < sys->n; i++)
-    xs[i] = a0 * x0[i] + a1 * x1[i] + b0 * f0[i] + b1 * f1[i];
-  sys->switching(t + s * h, xs, gs, sys->user);
-  return gs[k];
-}
-
-double shm_ode_surface_fraction(const shm_system *sys, double t, double h, const double *x0,
-                                const double *f0, const double *x1, const double *f1,
-                                double *xs, double *g0, double *g1, double *gs) {
-  double theta = 1.0;
-  if (sys->n_switch == 0)
-    return 1.0;
-  sys->switching(t, x0, g0, sys->user);
-  sys->switching(t + h, x1, g1, sys->user);
-  for (size_t k = 0; k < sys->n_switch; k++) {
-    if (!((g0[k] < 0 && g1[k] > 0) || (g0[k] > 0 && g1[k] < 0)))
-      continue;
-    /* Illinois on [0, 1] for g_k's root; theta keeps the earliest over k */
-    shm_illinois il = {0.0, g0[k], 1.0, g1[k], 0};
-    for (int it = 0; it < 30 && il.sb - il.sa > 1e-6; it++) {
-      const double s = fmax(il.sa + 1e-6, fmin(il.sb - 1e-6, shm_illinois_secant(&il)));
-      const double g = hermite_g(sys, t, h, x0, f0, x1, f1, s, xs, gs, k);
-      shm_illinois_update(&il, s, g, g == 0.0 || (g > 0) == (il.fb > 0));
-      if (g == 0.0)
-        break;
-    }
-    theta = fmin(theta, il.sb);
-  }
-  return theta;
 }
