@@ -20,6 +20,7 @@
 
 #include "core/illinois.h"
 #include "ode/method.h"
+#include "ode/series_roots.h"
 
 /* Retakes of a step crossing a switching surface before the driver settles
  * for the interpolated state just past the root. */
@@ -255,9 +256,6 @@ static void locate_root(shm_ode *o, int kind, size_t k, double ta, double ga, do
   *tr = il.sb;
 }
 
-/* Sign change of an unmasked component from g0 to g1 (g1 may be zero). */
-static int crossed(double g0, double g1) { return (g0 < 0 && g1 >= 0) || (g0 > 0 && g1 <= 0); }
-
 /* Values at a new start point: g0 <- g(t, x), exact zeros masked. */
 static void fn_restart(shm_ode *o, int kind, double t, const double *x) {
   fn_set *s = kind == KIND_SWITCH ? &o->sw : &o->ev;
@@ -299,7 +297,7 @@ static void scan_events(shm_ode *o, double t0) {
   eval_fn(o, KIND_EVENT, o->t1, o->x1, s->g1);
   for (size_t k = 0; k < s->n; k++) {
     const double ga = s->g0[k], gb = s->g1[k];
-    if (s->mask[k] || !crossed(ga, gb))
+    if (s->mask[k] || !shm_ode_crossed(ga, gb))
       continue;
     const int dir = gb > ga ? 1 : -1;
     if (o->ev_dir[k] != 0 && o->ev_dir[k] != dir)
@@ -321,130 +319,24 @@ static void accept(shm_ode *o, double t_end, const double *x_end) {
   scan_events(o, t0);
 }
 
-/* Sub-intervals of a step in which a switching function's series is
- * examined (series_bracket). */
-#define SHM_ODE_SERIES_PIECES 4
-
-/* The polynomial a[0..N] (N >= 1) and its derivative at s, as
- * E(z) + s O(z) with z = s^2, E and O its even and odd coefficients by
- * Horner in z with their derivatives alongside (v' = 2s E'(z) + O(z) +
- * 2z O'(z)): two independent chains of half the length. One Horner pass in
- * s was a single chain of dependent multiply-adds, and the Newton steps for
- * the roots waited on it (perf: a quarter of the driver's time). */
-static double poly_at(const double *a, size_t N, double s, double *deriv) {
-  const double z = s * s;
-  const size_t ke = N & ~(size_t)1, ko = (N & 1) ? N : N - 1; /* the highest even, odd orders */
-  double e = a[ke], de = 0.0, o = a[ko], dd = 0.0;
-  for (size_t k = ke; k >= 2; k -= 2) {
-    de = de * z + e;
-    e = e * z + a[k - 2];
-  }
-  for (size_t k = ko; k >= 3; k -= 2) {
-    dd = dd * z + o;
-    o = o * z + a[k - 2];
-  }
-  *deriv = 2.0 * s * de + o + 2.0 * z * dd;
-  return e + s * o;
-}
-
-/* The polynomial and its derivative at the ends of the
- * SHM_ODE_SERIES_PIECES pieces of [0, h] at once, by Horner in s: the sums
- * of the points are independent (one point at a time, each waited on its
- * own chain of dependent multiply-adds). */
-static void poly_at_pieces(const double *restrict a, size_t N, double h, double *restrict v_out,
-                           double *restrict d_out) {
-  enum { M = SHM_ODE_SERIES_PIECES };
-  double s[M], v[M], d[M]; /* locals: kept in registers, not stored at every order */
-  for (int i = 0; i < M; i++) {
-    s[i] = h * (i + 1) / M;
-    v[i] = a[N];
-    d[i] = 0.0;
-  }
-  for (size_t j = N; j-- > 0;)
-    for (int i = 0; i < M; i++) {
-      d[i] = d[i] * s[i] + v[i];
-      v[i] = v[i] * s[i] + a[j];
-    }
-  for (int i = 0; i < M; i++) {
-    v_out[i] = v[i];
-    d_out[i] = d[i];
-  }
-}
-
-/* The extremum of the polynomial in (sa, sb), where its derivative changes
- * sign from da to db: Illinois on the derivative, to 1e-6 of the interval. */
-static double poly_extremum(const double *a, size_t N, double sa, double da, double sb,
-                            double db) {
-  const double tol = 1e-6 * (sb - sa);
-  shm_illinois il = {sa, da, sb, db, 0};
-  for (int it = 0; it < 40 && il.sb - il.sa > tol; it++) {
-    const double s = fmax(il.sa, fmin(il.sb, shm_illinois_secant(&il)));
-    double d;
-    (void)poly_at(a, N, s, &d);
-    if (d == 0.0)
-      return s;
-    shm_illinois_update(&il, s, d, (d > 0) == (il.fb > 0));
-  }
-  return 0.5 * (il.sa + il.sb);
-}
-
 /* The first sign change of component k in the step [t0, te] from its series
- * a[0..N] at t0 (the method's switching_series), into the family's bracket
- * arrays. None if |a0| exceeds the bound B = sum_{j>=1} |a_j| h^j of the rest;
- * else the polynomial and its derivative at the ends of
- * SHM_ODE_SERIES_PIECES equal pieces of the step: a piece whose ends differ
- * in sign holds a crossing, and a piece whose derivative changes sign, its
- * extremum: where that is past zero, the crossing comes before it (so an
- * excursion across a surface and back within a piece is found, unless the
- * derivative changes sign twice in one piece). The bracket is then checked
- * on the state itself (the series and g of the interpolated state differ by
- * the truncation error); if they disagree, the ends of the step decide. A
- * component masked at the start (zero there) has the sign of its derivative
- * there. */
+ * a[0..N] at t0 (the method's switching_series; B its bound), into the
+ * family's bracket arrays: the polynomial's first crossing
+ * (shm_series_crossing), then checked on the state itself (the series and g
+ * of the interpolated state differ by the truncation error); if they
+ * disagree, the ends of the step decide. */
 static void series_bracket(shm_ode *o, size_t k, const double *a, size_t N, double t0,
                            double te, double B) {
   fn_set *s = &o->sw;
   const double h = te - t0;
   const int masked = s->mask[k];
+  double sa, sb;
   s->br_found[k] = BR_OPEN;
-  double sa = 0, sb = 0, db = 0;
-  int found = 0;
-  if (masked || fabs(a[0]) <= B) {
-    double s0 = 0, d0 = a[1];
-    double v0 = masked ? (d0 > 0 ? DBL_MIN : -DBL_MIN) : a[0]; /* the side it leaves to */
-    double vp[SHM_ODE_SERIES_PIECES], dp[SHM_ODE_SERIES_PIECES];
-    poly_at_pieces(a, N, h, vp, dp);
-    for (int i = 1; i <= SHM_ODE_SERIES_PIECES && !found && v0 != 0.0; i++) {
-      const double s1 = h * i / SHM_ODE_SERIES_PIECES;
-      const double d1 = dp[i - 1], v1 = vp[i - 1];
-      /* the point checked for a crossing: the piece's end, or its extremum
-       * if the derivative changes sign in it, from heading towards zero */
-      double sx = s1, vx = v1, dx = d1;
-      if (!crossed(v0, v1) && (d0 > 0) != (d1 > 0) && d0 != 0.0 && (v0 > 0) == (d0 < 0)) {
-        sx = poly_extremum(a, N, s0, d0, s1, d1);
-        vx = poly_at(a, N, sx, &dx);
-      }
-      if (crossed(v0, vx)) {
-        found = 1;
-        sa = s0;
-        sb = sx;
-        db = dx;
-      }
-      s0 = s1;
-      v0 = v1;
-      d0 = d1;
-    }
-  }
-  if (found && masked && sa == 0) { /* left zero and came back: from its extremum */
-    found = (a[1] > 0) != (db > 0) && a[1] != 0.0;
-    if (found)
-      sa = poly_extremum(a, N, 0.0, a[1], sb, db);
-  }
-  if (found) {
+  if (shm_series_crossing(a, N, h, B, masked, &sa, &sb)) {
     const double ta = sa == 0 ? t0 : t0 + sa, tb = sb >= h ? te : t0 + sb;
     const double ga = sa == 0 ? s->g0[k] : eval_at(o, KIND_SWITCH, k, ta);
     const double gb = sb >= h ? s->g1[k] : eval_at(o, KIND_SWITCH, k, tb);
-    if (ga != 0.0 && crossed(ga, gb)) {
+    if (ga != 0.0 && shm_ode_crossed(ga, gb)) {
       s->br_found[k] = BR_FOUND;
       s->br_ta[k] = ta;
       s->br_ga[k] = ga;
@@ -453,7 +345,7 @@ static void series_bracket(shm_ode *o, size_t k, const double *a, size_t N, doub
       return;
     }
   }
-  if (!masked && crossed(s->g0[k], s->g1[k])) {
+  if (!masked && shm_ode_crossed(s->g0[k], s->g1[k])) {
     s->br_found[k] = BR_FOUND;
     s->br_ta[k] = t0;
     s->br_ga[k] = s->g0[k];
@@ -480,21 +372,8 @@ static void bracket_changes(shm_ode *o, const double *gc, size_t N, double t0, d
     for (size_t k = 0; k < s->n; k++) {
       const double *a = gc + k * (N + 1);
       /* functions that differ by a constant (y1 -+ sigma tan(limit)) share B */
-      if (k == 0 || memcmp(a + 1, a - N, N * sizeof(double)) != 0) {
-        /* odd and even powers in two chains (one chain of h^j was ~14 %
-         * of the driver's time) */
-        const double h2 = h * h;
-        double ho = h, he = h2, bo = 0, be = 0;
-        for (size_t j = 1; j <= N; j += 2) {
-          bo += fabs(a[j]) * ho;
-          ho *= h2;
-        }
-        for (size_t j = 2; j <= N; j += 2) {
-          be += fabs(a[j]) * he;
-          he *= h2;
-        }
-        B = bo + be;
-      }
+      if (k == 0 || memcmp(a + 1, a - N, N * sizeof(double)) != 0)
+        B = shm_series_bound(a, N, h);
       series_bracket(o, k, a, N, t0, te, B);
     }
     return;
@@ -515,7 +394,7 @@ static void bracket_changes(shm_ode *o, const double *gc, size_t N, double t0, d
       const double g = s->tmp[k];
       if (s->br_found[k] == BR_FOUND || (s->br_found[k] == BR_ZERO && g == 0.0))
         continue;
-      if (s->br_found[k] == BR_OPEN && crossed(s->br_ga[k], g)) {
+      if (s->br_found[k] == BR_OPEN && shm_ode_crossed(s->br_ga[k], g)) {
         s->br_found[k] = BR_FOUND;
         s->br_tb[k] = t;
         s->br_gb[k] = g;
@@ -532,14 +411,14 @@ static void bracket_changes(shm_ode *o, const double *gc, size_t N, double t0, d
       continue;
     s->br_tb[k] = te;
     s->br_gb[k] = s->g1[k];
-    if (crossed(s->br_ga[k], s->br_gb[k]))
+    if (shm_ode_crossed(s->br_ga[k], s->br_gb[k]))
       s->br_found[k] = BR_FOUND;
   }
 }
 
 /* The root of component k in the bracket [ta, tb] (values ga, gb) of a step
- * from t0 whose switching series is a[0..N]: Newton on the polynomial
- * (kept in the bracket, to a quarter of the tolerance), then the state
+ * from t0 whose switching series is a[0..N]: the polynomial's root
+ * (shm_series_root, to a quarter of the tolerance), then the state
  * itself at its two sides, tol apart; if either is on the wrong side (the
  * polynomial and g of the state differ by the truncation error), Illinois
  * on the state from there (locate_root). Same contract as locate_root, at
@@ -548,24 +427,7 @@ static void bracket_changes(shm_ode *o, const double *gc, size_t N, double t0, d
 static void series_root(shm_ode *o, size_t k, const double *a, size_t N, double t0, double ta,
                         double ga, double tb, double gb, double *tl, double *tr) {
   const double tol = event_tol(o, tb);
-  double sl = ta - t0, sr = tb - t0, s = 0.5 * (sl + sr);
-  for (int it = 0; it < 30; it++) {
-    double d;
-    const double v = poly_at(a, N, s, &d);
-    if (v == 0.0)
-      break;
-    if ((v > 0) == (gb > 0))
-      sr = s;
-    else
-      sl = s;
-    double sn = s - v / d;
-    if (!(sn > sl && sn < sr)) /* Newton left the bracket: bisect */
-      sn = 0.5 * (sl + sr);
-    const double step = fabs(sn - s);
-    s = sn;
-    if (step <= 0.25 * tol || sr - sl <= 0.25 * tol)
-      break;
-  }
+  const double s = shm_series_root(a, N, ta - t0, tb - t0, gb > 0, tol);
   const double r = fmin(tb, fmax(ta + tol, t0 + s + 0.5 * tol)), l = r - tol;
   const double gr = r >= tb ? gb : eval_at(o, KIND_SWITCH, k, r);
   if (gr != 0.0 && (gr > 0) != (gb > 0)) { /* the root is later */

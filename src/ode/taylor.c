@@ -9,7 +9,8 @@
  * (dense_to_surface) instead of retaking it, and the next step expands the
  * law of the far side. If the system's taylor gives the switching
  * functions' series too (taylor_switching), they go to the driver, which
- * finds crossings on them (switching_series); else it checks
+ * finds crossings on them (switching_series; the search on the polynomials
+ * is series_roots.h); else it checks
  * SHM_TAY_SURFACE_SAMPLES interior points of the state.
  * Step size (Jorba & Zou 2005, s. 3.2): with the weights w_i = atol +
  * rtol |x_i| and the scaled sizes C_k = max_i |c_k,i| / w_i of the last two
