@@ -47,7 +47,7 @@ typedef struct {
    * it is evaluated on acceptance (a failure there rejects the step). */
   int fsal;
   const double *c;     /* nodes c[s] of the rows a[s] */
-  const shm_rk_row *a; /* a[1 .. s-1] (s), then the dense stages' rows */
+  const shm_rk_row *a; /* a[1 .. s-1], b in a[s] if fsal == s, the dense stages' a[fsal + 1 ..] */
   /* The stage whose derivative stands in for f(t + h, x_new) in the cubic
    * Hermite interpolant of a rejected trial (switching-surface search). */
   int hermite_stage;
