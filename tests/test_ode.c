@@ -173,17 +173,27 @@ static void test_dense_output(const shm_ode_method *m) {
   shm_ode_destroy(o);
 }
 
+/* The closed forms of the test systems from x(0) = (0, 1) (oscillator) and
+ * x(0) = 1 (decay), and the error of x against them. */
+static double oscillator_error(double t, const double *x) {
+  return hypot(x[0] - sin(OMEGA * t), x[1] - cos(OMEGA * t));
+}
+static double decay_error(double t, const double *x) { return fabs(x[0] - exp(-LAMBDA * t)); }
+
 /* Fixed steps (h_init = h_max = T/N, tolerances so loose that no step is
- * rejected) on the oscillator: the global error at T falls as h^order, and
- * the worst dense-output error over 7 points inside each step as
- * h^dense_order (that of the interpolant's local error, or the global one
- * if smaller). N = n0, 2 n0, ... (levels of them, at most 4, all above
- * round-off). series_order: the taylor method's order (others ignore it). */
-static void test_order(const char *name, int series_order, int n0, int levels, double order,
-                       double dense_order) {
+ * rejected) on the oscillator, or (decay) on x' = -lambda x: the global
+ * error at T falls as h^order, and the worst dense-output error over 7
+ * points inside each step as h^dense_order (that of the interpolant's local
+ * error, or the global one if smaller). N = n0, 2 n0, ... (levels of them,
+ * at most 4, all above round-off). series_order: the taylor method's order
+ * (others ignore it). */
+static void test_order_on(const char *name, int decay, int series_order, int n0, int levels,
+                          double order, double dense_order) {
   const shm_ode_method *m = shm_ode_method_find(name);
   shm_system osc = {2, oscillator_rhs, NULL, 0, NULL, NULL, NULL, oscillator_taylor, 0};
-  const double T = 2.0, x0[2] = {0.0, 1.0};
+  shm_system dec = {1, decay_rhs, NULL, 0, NULL, NULL, NULL, decay_taylor, 0};
+  double (*error)(double, const double *) = decay ? decay_error : oscillator_error;
+  const double T = 2.0, x0[2] = {decay ? 1.0 : 0.0, 1.0};
   double err[4], derr[4];
   mname = name;
   for (int k = 0; k < levels; k++) {
@@ -193,7 +203,7 @@ static void test_order(const char *name, int series_order, int n0, int levels, d
     opt.rtol = opt.atol = 1e3;
     opt.h_init = opt.h_max = T / n;
     opt.order = series_order;
-    shm_ode *o = shm_ode_create(m, &osc, &opt);
+    shm_ode *o = shm_ode_create(m, decay ? &dec : &osc, &opt);
     double x[2];
     derr[k] = 0;
     shm_ode_init(o, 0.0, x0, T);
@@ -201,21 +211,28 @@ static void test_order(const char *name, int series_order, int n0, int levels, d
       const double t = T * (s + 1) / (8.0 * n);
       shm_ode_advance(o, t, x, NULL);
       if ((s + 1) % 8 != 0)
-        derr[k] = fmax(derr[k], hypot(x[0] - sin(OMEGA * t), x[1] - cos(OMEGA * t)));
+        derr[k] = fmax(derr[k], error(t, x));
     }
     shm_ode_stats st;
     shm_ode_get_stats(o, &st);
     CHECK(st.steps == n && st.rejected == 0, "[%s] fixed steps: %ld steps, %ld rejected", name,
           st.steps, st.rejected);
-    err[k] = hypot(x[0] - sin(OMEGA * T), x[1] - cos(OMEGA * T));
+    err[k] = error(T, x);
     shm_ode_destroy(o);
   }
   for (int k = 0; k + 1 < levels; k++) {
-    CHECK_NEAR(log2(err[k] / err[k + 1]), order, 0.3, "observed order");
+    CHECK_NEAR(log2(err[k] / err[k + 1]), order, 0.3,
+               decay ? "observed order (decay)" : "observed order");
     CHECK(log2(derr[k] / derr[k + 1]) > dense_order - 0.3,
-          "[%s] observed dense-output order %.3g, want >= %.3g (errors %.3g, %.3g)", name,
-          log2(derr[k] / derr[k + 1]), dense_order - 0.3, derr[k], derr[k + 1]);
+          "[%s%s] observed dense-output order %.3g, want >= %.3g (errors %.3g, %.3g)", name,
+          decay ? ", decay" : "", log2(derr[k] / derr[k + 1]), dense_order - 0.3, derr[k],
+          derr[k + 1]);
   }
+}
+
+static void test_order(const char *name, int series_order, int n0, int levels, double order,
+                       double dense_order) {
+  test_order_on(name, 0, series_order, n0, levels, order, dense_order);
 }
 
 /* ---- switching surfaces ---------------------------------------------- */
@@ -697,6 +714,8 @@ int main(void) {
   test_order("dop853", 0, 5, 3, 8.0, 8.0); /* 20 steps: 4e-13, near round-off */
   test_order("taylor", 4, 10, 4, 4.0, 4.0); /* series of order 4: local error h^5 */
   test_order("taylor", 7, 5, 3, 7.0, 7.0);
+  test_order_on("dopri5", 1, 0, 20, 3, 5.0, 5.0); /* x' = -lambda x against exp */
+  test_order_on("dop853", 1, 0, 10, 2, 8.0, 8.0); /* 20 steps: 1e-11, near round-off next */
   test_taylor_needs_series();
   test_taylor_grazing();
   test_somieski_agreement();
