@@ -1,0 +1,101 @@
+/* plot_continue.c: the bifurcation diagram or the two-parameter curves of
+ * `shimmy continue` (plot_continue.h), composed with the public plot API. */
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "cli.h"
+#include "plot_continue.h"
+#include "shimmy/plot.h"
+
+static int is_curve(shm_branch_kind k) {
+  return k == SHM_BRANCH_HOPF_CURVE || k == SHM_BRANCH_LP_CURVE;
+}
+
+/* Bifurcation diagram: amplitude against the parameter (stable solid,
+ * unstable dashed, special points labelled), or the Hopf curve. */
+int plot_continue(const char *path, const shm_params *ps, const shm_continue_result *r) {
+  const shm_model *m = ps->model;
+  const size_t ip = r->param, ip2 = r->param2;
+  const int two = r->has_param2;
+  const size_t v0 = r->amp_var[0];
+  const char *amp0 = v0 < m->n_states ? m->states[v0].name : m->outputs[v0 - m->n_states].name;
+  shm_error err;
+  shm_plot *pl = shm_plot_create(path, 1, 1, &err);
+  if (!pl)
+    return cli_report(&err);
+  char xl[128], yl[128], title[160];
+  snprintf(xl, sizeof xl, "%s [%s]", m->params[ip].name, m->params[ip].unit);
+  if (two)
+    snprintf(yl, sizeof yl, "%s [%s]", m->params[ip2].name, m->params[ip2].unit);
+  else
+    snprintf(yl, sizeof yl, "%s_amp (half peak-to-peak)", amp0);
+  snprintf(title, sizeof title, two ? "Hopf (HB) and fold-of-cycles (LP) curves, model %s"
+                                    : "Bifurcation diagram, model %s", m->name);
+  shm_plot_axes ax = SHM_PLOT_AXES_AUTO;
+  ax.title = title;
+  ax.xlabel = xl;
+  ax.ylabel = yl;
+  shm_plot_panel(pl, &ax);
+  int legend_s = 0, legend_u = 0;
+  for (size_t b = 0; b < r->n_branches; b++) {
+    const shm_branch *br = &r->branch[b];
+    if (two != is_curve(br->kind))
+      continue;
+    double *x = malloc(br->n * sizeof *x), *y = malloc(br->n * sizeof *y);
+    if (!x || !y) {
+      free(x);
+      free(y);
+      shm_plot_destroy(pl);
+      return cli_error(CLI_FAIL, "continue: out of memory for the figure");
+    }
+    for (size_t k = 0; k < br->n; k++) {
+      x[k] = shm_param_to_display(m, ip, br->pt[k].param);
+      y[k] = two ? shm_param_to_display(m, ip2, br->pt[k].param2)
+                 : br->kind == SHM_BRANCH_CYCLES ? r->amp[b][k * r->n_amps] : 0.0;
+    }
+    if (br->n == 1) { /* a lone point (a curve that could not leave its start) */
+      shm_plot_style st = SHM_PLOT_STYLE_AUTO;
+      st.marker = SHM_PLOT_MARKER_CIRCLE;
+      shm_plot_points(pl, 1, x, y, &st, NULL);
+    }
+    /* Runs of equal stability, sharing their end points. */
+    for (size_t a = 0; a + 1 < br->n;) {
+      size_t e = a + 1;
+      const int s = two ? 1 : br->pt[a + 1].stable;
+      while (e + 1 < br->n && (two ? 1 : br->pt[e + 1].stable) == s)
+        e++;
+      shm_plot_style st = SHM_PLOT_STYLE_AUTO;
+      st.colour = br->kind == SHM_BRANCH_CYCLES       ? 0
+                  : br->kind == SHM_BRANCH_HOPF_CURVE ? 3
+                  : br->kind == SHM_BRANCH_LP_CURVE   ? 1
+                                                      : 7;
+      st.dash = s ? SHM_PLOT_SOLID : SHM_PLOT_DASHED;
+      const char *label = NULL;
+      if (two && br->kind == SHM_BRANCH_HOPF_CURVE && !legend_s++)
+        label = "Hopf (HB)";
+      if (two && br->kind == SHM_BRANCH_LP_CURVE && !legend_u++)
+        label = "fold of cycles (LP)";
+      if (!two && s && !legend_s++)
+        label = "stable";
+      if (!two && !s && !legend_u++)
+        label = "unstable";
+      shm_plot_line(pl, e - a + 1, x + a, y + a, &st, label);
+      a = e;
+    }
+    for (size_t k = 0; k < br->n; k++) {
+      const shm_point_type t = br->pt[k].type;
+      if (t == SHM_PT_REGULAR || t == SHM_PT_UZ)
+        continue;
+      shm_plot_style st = SHM_PLOT_STYLE_AUTO;
+      st.colour = SHM_PLOT_BLACK;
+      st.marker = SHM_PLOT_MARKER_CIRCLE;
+      shm_plot_points(pl, 1, x + k, y + k, &st, NULL);
+      shm_plot_text(pl, x[k], y[k], shm_point_type_label(t));
+    }
+    free(x);
+    free(y);
+  }
+  const shm_status st = shm_plot_finish(pl, &err);
+  shm_plot_destroy(pl);
+  return st == SHM_OK ? CLI_OK : cli_report(&err);
+}
