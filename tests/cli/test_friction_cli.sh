@@ -92,10 +92,10 @@ expect_error "must lie in the --param range" "start-df outside the range" -- \
   "$SHIMMY" continue --param V=15:40 --set Md=10 --start-df
 expect_error "with --param2 only for the folds of --curves lp" "start-df with Hopf curves" -- \
   "$SHIMMY" continue --param V=15:80 --param2 Md=0:20 --set Md=10 --start-df
-# No DF cycle below the fold: a failed branch (warning and exit 1: nothing computed).
+# No DF cycle below the fold: a failed branch (exit 1: nothing computed, the reason given).
 expect_status 1 "start-df without a predicted cycle" -- "$SHIMMY" continue --param V=5:15 \
   --set V=10 --set Md=10 --start-df
-grep -q "warning: continue: .*predicts no limit cycle" "$TMP/stderr" && ok || bad "no-DF warning"
+grep -q "continue: no cycle branch could be computed: .*predicts no limit cycle" "$TMP/stderr" && ok || bad "no-DF reason"
 # The LP curve of the friction fold (docs/continuation.md): at Md = 10 the one-parameter fold.
 expect_status 0 "start-df LP curve" -- "$SHIMMY" continue --param V=15:80 --param2 Md=5:15 \
   --set Md=10 --curves lp --start-df --out "$TMP/lpc.csv"
