@@ -50,7 +50,9 @@
  * points, the Hopf curves, the LP curves) run in parallel on
  * control.threads; each is computed exactly as alone and the results are
  * assembled in the order of their start points, so the numbers are the same
- * whatever the thread count. Progress counts the stages (1 to 4 above) that
+ * whatever the thread count (on more than one thread a curve that turns out
+ * to be a duplicate may be computed before it is dropped: CPU time, not a
+ * different answer). Progress counts the stages (1 to 4 above) that
  * the options ask for; a cancel is seen before each branch starts.
  *
  * Thread safety: as for every study (shimmy/study.h); the result is the
