@@ -18,6 +18,7 @@
 #include "shimmy/status.h"
 #include "shimmy/study.h"
 #include "shimmy/study_boundary.h"
+#include "shimmy/study_continue.h"
 #include "shimmy/study_critical.h"
 #include "shimmy/study_df.h"
 #include "shimmy/study_eig.h"
