@@ -35,29 +35,71 @@ if(SHIMMY_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# The library: every module under src/ except the command-line tool.
+# The library: every module under src/ except the command-line tool, compiled
+# once (position-independent) into an object library that feeds both
+#   libshimmy        the shared library libshimmy.so.MAJOR, installed; it exports
+#                    only the public API: the shm_ names that include/shimmy/*.h
+#                    declare (a linker version script made from the headers
+#                    by cmake/export_map.cmake)
+#   shimmy_internal  a static archive of the same objects for the unit tests and
+#                    benchmarks, which also call the modules' internal functions
 file(GLOB_RECURSE SHIMMY_LIB_SOURCES CONFIGURE_DEPENDS src/*.c src/*.cc)
 list(FILTER SHIMMY_LIB_SOURCES EXCLUDE REGEX "/src/cli/")
-add_library(libshimmy STATIC ${SHIMMY_LIB_SOURCES})
-set_target_properties(libshimmy PROPERTIES OUTPUT_NAME shimmy)
-target_include_directories(libshimmy PUBLIC include PRIVATE src)
-target_compile_options(libshimmy PRIVATE $<$<COMPILE_LANGUAGE:C>:${SHIMMY_WARNINGS}>)
-target_compile_definitions(libshimmy PRIVATE SHIMMY_VERSION="${PROJECT_VERSION}")
-# Its dependencies, as shared libraries (the studies in src/study/ run their
-# points in parallel with OpenMP).
-target_link_libraries(libshimmy PUBLIC
+configure_file(include/shimmy/version.h.in include/shimmy/version.h @ONLY)
+set(SHIMMY_DEPS
   PkgConfig::LAPACKE PkgConfig::INIH PkgConfig::PLPLOT
   SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
   OpenMP::OpenMP_C Threads::Threads m)
+set(SHIMMY_PUBLIC_INCLUDES
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
-# The command-line tool: a thin client of the public API.
+add_library(shimmy_objects OBJECT ${SHIMMY_LIB_SOURCES})
+set_target_properties(shimmy_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(shimmy_objects PUBLIC ${SHIMMY_PUBLIC_INCLUDES} PRIVATE src)
+target_compile_options(shimmy_objects PRIVATE $<$<COMPILE_LANGUAGE:C>:${SHIMMY_WARNINGS}>)
+# The dependencies' headers and compile flags (OpenMP) for the objects.
+target_link_libraries(shimmy_objects PRIVATE ${SHIMMY_DEPS})
+
+# The dependencies are shared libraries; no public header includes theirs, so
+# a program that uses libshimmy.so links only libshimmy.
+file(GLOB SHIMMY_PUBLIC_HEADERS CONFIGURE_DEPENDS include/shimmy/*.h)
+set(SHIMMY_MAP ${PROJECT_BINARY_DIR}/shimmy.map)
+add_custom_command(OUTPUT ${SHIMMY_MAP}
+  COMMAND ${CMAKE_COMMAND} -DHEADER_DIR=${PROJECT_SOURCE_DIR}/include/shimmy -DOUT=${SHIMMY_MAP}
+          -P ${PROJECT_SOURCE_DIR}/cmake/export_map.cmake
+  DEPENDS ${SHIMMY_PUBLIC_HEADERS} ${PROJECT_SOURCE_DIR}/cmake/export_map.cmake
+  COMMENT "Listing the public API for libshimmy.so's version script" VERBATIM)
+add_custom_target(shimmy_map DEPENDS ${SHIMMY_MAP})
+
+add_library(libshimmy SHARED $<TARGET_OBJECTS:shimmy_objects>)
+add_dependencies(libshimmy shimmy_map)
+set_target_properties(libshimmy PROPERTIES
+  OUTPUT_NAME shimmy EXPORT_NAME shimmy
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  LINK_DEPENDS ${SHIMMY_MAP})
+target_include_directories(libshimmy PUBLIC ${SHIMMY_PUBLIC_INCLUDES})
+target_link_libraries(libshimmy PRIVATE ${SHIMMY_DEPS})
+target_link_options(libshimmy PRIVATE -Wl,--version-script=${SHIMMY_MAP} -Wl,--no-undefined)
+add_library(shimmy::shimmy ALIAS libshimmy)
+
+add_library(shimmy_internal STATIC $<TARGET_OBJECTS:shimmy_objects>)
+target_include_directories(shimmy_internal PUBLIC ${SHIMMY_PUBLIC_INCLUDES} src)
+target_link_libraries(shimmy_internal PUBLIC ${SHIMMY_DEPS})
+
+# The command-line tool: a client of the public API, linked against the
+# shared library; installed, it finds it in ../lib beside its bin/.
+include(GNUInstallDirs)
 file(GLOB SHIMMY_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.c src/cli/report/*.c)
 add_executable(shimmy ${SHIMMY_CLI_SOURCES})
 target_compile_options(shimmy PRIVATE ${SHIMMY_WARNINGS})
-target_link_libraries(shimmy PRIVATE libshimmy OpenMP::OpenMP_C)
+target_link_libraries(shimmy PRIVATE libshimmy OpenMP::OpenMP_C m)
+file(RELATIVE_PATH SHIMMY_BIN_TO_LIB
+  ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set_target_properties(shimmy PROPERTIES INSTALL_RPATH "$ORIGIN/${SHIMMY_BIN_TO_LIB}")
 
-include(GNUInstallDirs)
-install(TARGETS shimmy RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+include(cmake/install.cmake)
 
 enable_testing()
 add_subdirectory(tests)

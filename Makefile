@@ -3,12 +3,16 @@
 #   make test   install what is missing (with Chromium for the report test), build,
 #               run the whole test suite (CTest), then the same suite (less the
 #               Chromium rendering) under AddressSanitizer + UBSan
+#   make install PREFIX=P   build, then install the library, headers, pkg-config
+#               file, CMake package, the tool and its manual page under P
+#               (default /usr/local)
 BUILD      ?= build
 BUILD_SAN  ?= build-san
 JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
+PREFIX     ?= /usr/local
 
-.PHONY: all deps build demo test test-fast sanitize bench clean
+.PHONY: all deps build demo test test-fast sanitize install bench clean
 
 all: build
 
@@ -32,6 +36,9 @@ sanitize: deps
 	@cd $(BUILD_SAN) && ctest --output-on-failure -j $(JOBS) -LE 'slow|snapshot'
 
 test: test-fast sanitize
+
+install: build
+	@cmake --install $(BUILD) --prefix $(PREFIX)
 
 bench: build
 	@bash scripts/install-deps.sh --bench

@@ -5,7 +5,7 @@ foreach(src ${SHIMMY_UNIT_TESTS})
   add_executable(${name} ${src})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
   target_compile_options(${name} PRIVATE ${SHIMMY_WARNINGS})
-  target_link_libraries(${name} PRIVATE libshimmy OpenMP::OpenMP_C) # test_ode's threads
+  target_link_libraries(${name} PRIVATE shimmy_internal OpenMP::OpenMP_C) # test_ode's threads
   if(name MATCHES "^test_study_") # the studies are checked against the CLI's CSV
     add_test(NAME ${name} COMMAND ${name} $<TARGET_FILE:shimmy>)
     set_tests_properties(${name} PROPERTIES ENVIRONMENT
@@ -31,3 +31,13 @@ endforeach()
 # Not under the sanitizers (a minute of real work, slower there).
 add_test(NAME cli_snapshot COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/snapshot/check.sh $<TARGET_FILE:shimmy>)
 set_tests_properties(cli_snapshot PROPERTIES LABELS snapshot)
+
+# The shared library: its exported symbols, and its version against the headers'.
+add_test(NAME lib_test_exports COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lib/test_exports.sh
+  $<TARGET_FILE:libshimmy> ${PROJECT_SOURCE_DIR}/include/shimmy ${PROJECT_VERSION})
+add_executable(test_version lib/test_version.c)
+target_include_directories(test_version PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(test_version PRIVATE ${SHIMMY_WARNINGS})
+target_compile_definitions(test_version PRIVATE SHIMMY_PROJECT_VERSION="${PROJECT_VERSION}")
+target_link_libraries(test_version PRIVATE libshimmy)
+add_test(NAME lib_test_version COMMAND test_version)

@@ -5,6 +5,7 @@
 #include "shimmy/boundary.h"
 #include "shimmy/continuation.h"
 #include "shimmy/csv.h"
+#include "shimmy/df.h"
 #include "shimmy/gear5d.h"
 #include "shimmy/landing.h"
 #include "shimmy/linear.h"
@@ -13,6 +14,8 @@
 #include "shimmy/ode.h"
 #include "shimmy/orbit.h"
 #include "shimmy/params.h"
+#include "shimmy/plot.h"
+#include "shimmy/settle.h"
 #include "shimmy/simulate.h"
 #include "shimmy/somieski.h"
 #include "shimmy/status.h"
@@ -23,5 +26,7 @@
 #include "shimmy/study_df.h"
 #include "shimmy/study_eig.h"
 #include "shimmy/sweep.h"
+#include "shimmy/taylor.h"
+#include "shimmy/version.h"
 
 #endif

@@ -1,5 +1,6 @@
 /* status.c: status messages and error reports. */
 #include "shimmy/status.h"
+#include "shimmy/version.h"
 
 #include <stdarg.h>
 #include <stdio.h>
@@ -34,4 +35,4 @@ void shm_error_clear(shm_error *err) {
   }
 }
 
-const char *shm_version(void) { return SHIMMY_VERSION; }
+const char *shm_version(void) { return SHM_VERSION_STRING; }
