@@ -1,25 +1,21 @@
-/* pal.c: Keller's pseudo-arclength continuation with event location.
+/* pal.c: the continuation's branches with event location, on the
+ * pseudo-arclength engine (src/arclength: Keller's predictor-corrector, its
+ * bordered corrector and tangent, and the step control).
  *
- * Step from a point u with unit tangent t:
- *   predictor  up = u + ds t
- *   corrector  Newton on [F(v); t . (v - up)] = 0 with the bordered matrix
- *              [F_u(v); t^T] (LAPACK dgesv), converged when every block of
- *              unknowns moved by at most tol times its size;
- *   tangent    [F_u(v); t^T] tn = [0; 1], normalised (orientation kept);
- *              the determinant of that matrix is the branch-point test, the
- *              parameter component of tn the fold test (Keller 1977;
- *              Kuznetsov, Elements of Applied Bifurcation Theory, 10.2).
- * Step control: ds grows by 1.3 after at most fast_iter Newton iterations,
- * shrinks by 0.7 after more than fast_iter + 2, halves after a failure or
- * when the corrector moved more than ds/2 or the tangent turned by more
- * than 18 degrees (so that a step cannot jump to a distant part of the
- * branch);
- * below ds_min the branch stops (MX). A test function changing sign over a
+ * Step control here: ds grows by 1.3 after at most fast_iter Newton
+ * iterations, shrinks by 0.7 after more than fast_iter + 2, halves after a
+ * failure or when the corrector moved more than ds/2 or the tangent turned
+ * by more than 18 degrees (so that a step cannot jump to a distant part of
+ * the branch); below ds_min the branch stops (MX). The engine's tangent
+ * gives the fold test (its parameter component) and the branch-point test
+ * (the determinant of [F_u; t^T]) (Keller 1977; Kuznetsov, Elements of
+ * Applied Bifurcation Theory, 10.2). A test function changing sign over a
  * step is located in the arclength s of the step by the Illinois method,
  * each trial point corrected onto the branch with the arclength condition at
  * u + s t. Parameter values (UZ, and the bounds for EP) are located by Newton
  * with the parameter fixed. Located points are recorded in arclength order
- * before the step's end point.
+ * before the step's end point. Newton has converged when every block of
+ * unknowns moved by at most tol times its size.
  * Scaling: with pb->scale the engine works throughout in the scaled
  * unknowns u_i / s_i (a weighted arclength norm, sum ((du_i / s_i)^2)),
  * converting at the interface: the problem's callbacks see unscaled u, and
@@ -29,8 +25,8 @@
 #include "continuation/pal.h"
 #include "core/illinois.h"
 #include "continuation/branch.h"
+#include "arclength/arclength.h"
 
-#include <lapacke.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -50,7 +46,13 @@ typedef struct {
   size_t n;
   double *F, *J, *A, *rhs, *d, *tmp;
   double *s, *uu; /* scales (1 if none) and an unscaled copy for the callbacks */
-  lapack_int *ipiv;
+  int *ipiv;
+  arc_system sys; /* the problem for the engine (eval_engine, converged) */
+  arc_work aw;
+  arc_control ctl;
+  double *tests;  /* where a full evaluation puts the problem's tests */
+  shm_error *err; /* where an evaluation failure goes */
+  shm_status st;  /* and its status */
 } pal_ws;
 
 typedef struct {
@@ -61,6 +63,9 @@ typedef struct {
   double value;
 } pal_event;
 
+static int eval_engine(void *ctx, const double *v, double *F, double *DF, int full);
+static int converged_engine(void *ctx, const double *v, const double *d);
+
 static int ws_alloc(pal_ws *w, const pal_problem *pb, const shm_cont_options *opt) {
   const size_t n = pb->n;
   memset(w, 0, sizeof *w);
@@ -68,7 +73,7 @@ static int ws_alloc(pal_ws *w, const pal_problem *pb, const shm_cont_options *op
   w->opt = opt;
   w->n = n;
   w->F = calloc(n * n * 2 + n * 6, sizeof(double));
-  w->ipiv = calloc(n, sizeof(lapack_int));
+  w->ipiv = calloc(n, sizeof(int));
   if (!w->F || !w->ipiv) {
     free(w->F);
     free(w->ipiv);
@@ -83,6 +88,10 @@ static int ws_alloc(pal_ws *w, const pal_problem *pb, const shm_cont_options *op
   w->uu = w->s + n;
   for (size_t i = 0; i < n; i++)
     w->s[i] = pb->scale && pb->scale[i] > 0 ? pb->scale[i] : 1.0;
+  w->sys = (arc_system){n, n - 1, w, eval_engine, converged_engine, 0, 0.0};
+  w->aw = (arc_work){w->F, w->J, w->A, w->d, w->ipiv};
+  w->ctl = (arc_control){opt->ds_min, opt->ds_max, GROW,   SHRINK,          opt->fast_iter,
+                         -INFINITY,   opt->fast_iter + 3, MIN_COS_ANGLE, MAX_CORRECTION};
   return 0;
 }
 
@@ -133,34 +142,17 @@ static void ws_free(pal_ws *w) {
   free(w->ipiv);
 }
 
-/* A = [J; row^T] (n x n) from the (n-1) x n Jacobian in w->J. */
-static void bordered(pal_ws *w, const double *row) {
-  const size_t n = w->n;
-  memcpy(w->A, w->J, (n - 1) * n * sizeof(double));
-  memcpy(w->A + (n - 1) * n, row, n * sizeof(double));
-}
-
-/* Solve A x = b in place (b in w->d); det of A into *det if non-NULL. */
-static int solve(pal_ws *w, double *det) {
-  const lapack_int n = (lapack_int)w->n;
-  lapack_int info = LAPACKE_dgetrf(LAPACK_ROW_MAJOR, n, n, w->A, n, w->ipiv);
-  if (info != 0)
-    return -1;
-  if (det) {
-    double dd = 1.0;
-    for (lapack_int i = 0; i < n; i++) {
-      dd *= w->A[i * n + i];
-      if (w->ipiv[i] != i + 1)
-        dd = -dd;
-    }
-    *det = dd;
-  }
-  info = LAPACKE_dgetrs(LAPACK_ROW_MAJOR, 'N', n, 1, w->A, n, w->ipiv, w->d, 1);
-  return info == 0 ? 0 : -1;
+/* The engine's callbacks: the problem at the scaled v (a failure's status
+ * in w->st, its message in *w->err), and the block convergence test. */
+static int eval_engine(void *ctx, const double *v, double *F, double *DF, int full) {
+  pal_ws *w = ctx;
+  w->st = eval_scaled(w, v, F, DF, full, full ? w->tests : NULL, w->err);
+  return w->st == SHM_OK ? 0 : -1;
 }
 
 /* Converged when each block moved by at most tol times its size. */
-static int converged(const pal_ws *w, const double *v, const double *d) {
+static int converged_engine(void *ctx, const double *v, const double *d) {
+  const pal_ws *w = ctx;
   double vmax[4] = {0, 0, 0, 0}, dmax[4] = {0, 0, 0, 0};
   for (size_t i = 0; i < w->n; i++) {
     const unsigned b = w->pb->block ? w->pb->block[i] & 3u : 0u;
@@ -173,77 +165,61 @@ static int converged(const pal_ws *w, const double *v, const double *d) {
   return 1;
 }
 
+/* The error for an engine failure code (ARC_FAIL: already set by the eval). */
+static void engine_error(const pal_ws *w, int r, shm_error *err) {
+  if (r == ARC_SINGULAR)
+    shm_error_set(err, SHM_ESOLVER, "continuation: singular corrector matrix");
+  else if (r == ARC_SINGULAR_TANGENT)
+    shm_error_set(err, SHM_ESOLVER, "continuation: singular tangent system");
+  else if (r == ARC_DIVERGED)
+    shm_error_set(err, SHM_ENONFINITE, "continuation: the corrector diverged");
+  else if (r == ARC_NOCONV)
+    shm_error_set(err, SHM_ENOCONV, "continuation: Newton did not converge in %d iterations",
+                  w->opt->max_iter);
+}
+
 /* Newton from v (in place). mode 0: arclength t.(v - up) = 0; mode 1:
  * v[ip] = value. Returns 0 and the iterations in *iters, -1 on failure. */
 static int correct(pal_ws *w, double *v, const double *t, const double *up, int mode,
                    double value, int *iters, shm_error *err) {
   const pal_problem *pb = w->pb;
   const size_t n = w->n;
-  for (int it = 1; it <= w->opt->max_iter; it++) {
-    if (eval_scaled(w, v, w->F, w->J, 0, NULL, err) != SHM_OK)
-      return -1;
-    if (mode == 0) {
-      bordered(w, t);
-      double c = 0.0;
-      for (size_t i = 0; i < n; i++)
-        c += t[i] * (v[i] - up[i]);
-      w->F[n - 1] = c;
-    } else {
-      for (size_t i = 0; i < n; i++)
-        w->tmp[i] = i == pb->ip ? 1.0 : 0.0;
-      bordered(w, w->tmp);
-      w->F[n - 1] = v[pb->ip] - value;
-    }
-    for (size_t i = 0; i < n; i++)
-      w->d[i] = -w->F[i];
-    if (solve(w, NULL) != 0) {
-      shm_error_set(err, SHM_ESOLVER, "continuation: singular corrector matrix");
-      return -1;
-    }
+  w->err = err;
+  if (mode == 1) {
     for (size_t i = 0; i < n; i++) {
-      v[i] += w->d[i];
-      if (!isfinite(v[i])) {
-        shm_error_set(err, SHM_ENONFINITE, "continuation: the corrector diverged");
-        return -1;
-      }
+      w->tmp[i] = i == pb->ip ? 1.0 : 0.0;
+      w->rhs[i] = i == pb->ip ? value : 0.0;
     }
-    if (converged(w, v, w->d)) {
-      if (iters)
-        *iters = it;
-      return 0;
-    }
+    t = w->tmp;
+    up = w->rhs;
   }
-  shm_error_set(err, SHM_ENOCONV, "continuation: Newton did not converge in %d iterations",
-                w->opt->max_iter);
-  return -1;
+  const int r = arc_newton(&w->sys, &w->aw, v, t, up, w->opt->max_iter, iters);
+  engine_error(w, r, err);
+  return r == ARC_OK ? 0 : -1;
+}
+
+/* The engine's fold and branch-point tests after the problem's. */
+static void engine_tests(const pal_problem *pb, const double *tn, double det, double *tests) {
+  size_t k = pb->n_tests;
+  if (pb->test_lp)
+    tests[k++] = tn[pb->ip];
+  if (pb->test_bp)
+    tests[k++] = det;
 }
 
 /* Full evaluation at v: tests (problem ones, then LP, then BP) and the new
  * tangent tn from the step tangent t. */
 static shm_status full_eval(pal_ws *w, const double *v, const double *t, double *tests,
                             double *tn, shm_error *err) {
-  const pal_problem *pb = w->pb;
-  const size_t n = w->n;
-  shm_status st = eval_scaled(w, v, w->F, w->J, 1, tests, err);
-  if (st != SHM_OK)
-    return st;
-  bordered(w, t);
-  for (size_t i = 0; i < n; i++)
-    w->d[i] = i == n - 1 ? 1.0 : 0.0;
+  w->err = err;
+  w->tests = tests;
   double det;
-  if (solve(w, &det) != 0)
+  const int r = arc_tangent(&w->sys, &w->aw, v, t, tn, &det);
+  if (r == ARC_FAIL)
+    return w->st;
+  if (r != ARC_OK)
     return shm_error_set(err, SHM_ESOLVER, "continuation: singular tangent system");
-  double nrm = 0.0;
-  for (size_t i = 0; i < n; i++)
-    nrm += w->d[i] * w->d[i];
-  nrm = sqrt(nrm);
-  for (size_t i = 0; i < n; i++)
-    tn[i] = w->d[i] / nrm;
-  size_t k = pb->n_tests;
-  if (pb->test_lp)
-    tests[k++] = tn[pb->ip];
-  if (pb->test_bp)
-    tests[k++] = det;
+  engine_tests(w->pb, tn, det, tests);
   return SHM_OK;
 }
 
@@ -433,14 +409,20 @@ shm_status pal_run(const pal_problem *pb, const shm_cont_options *opt, const dou
       pb->reference(pb->ctx, unscaled(&w, u), tloc);
       scale_tangent(&w, tloc, t);
     }
-    for (size_t i = 0; i < n; i++)
-      up[i] = v[i] = u[i] + ds * t[i];
     int iters = 0;
+    double det, cosang;
     shm_error e2;
-    if (correct(&w, v, t, up, 0, 0.0, &iters, &e2) != 0 ||
-        full_eval(&w, v, t, tf1, tn, &e2) != SHM_OK) {
+    w.err = &e2;
+    w.tests = tf1;
+    const int r = arc_step(&w.sys, &w.aw, &w.ctl, u, t, ds, opt->max_iter, up, v, tn, &iters,
+                           &det, &cosang);
+    if (r == ARC_REJECTED) {
       ds *= 0.5;
-      if (fabs(ds) < opt->ds_min) {
+      continue;
+    }
+    if (r != ARC_OK) {
+      engine_error(&w, r, &e2);
+      if (arc_halve(&w.ctl, &ds)) {
         *mx = 1;
         if (pb->relabel_last)
           pb->relabel_last(pb->ctx, SHM_PT_MX);
@@ -450,18 +432,7 @@ shm_status pal_run(const pal_problem *pb, const shm_cont_options *opt, const dou
       }
       continue;
     }
-    /* Reject a step whose corrector went far or turned sharply (it may have
-     * jumped to another part of the branch), unless ds is at its minimum. */
-    double dist = 0.0, cosang = 0.0;
-    for (size_t i = 0; i < n; i++) {
-      dist += (v[i] - up[i]) * (v[i] - up[i]);
-      cosang += t[i] * tn[i];
-    }
-    if ((sqrt(dist) > MAX_CORRECTION * fabs(ds) || cosang < MIN_COS_ANGLE) &&
-        fabs(ds) * 0.5 >= opt->ds_min) {
-      ds *= 0.5;
-      continue;
-    }
+    engine_tests(pb, tn, det, tf1);
     if (pb->end_between) {
       double *us = tloc; /* scratch: the unscaled u (w.uu then holds v's) */
       memcpy(us, unscaled(&w, u), n * sizeof *us);
@@ -561,10 +532,7 @@ shm_status pal_run(const pal_problem *pb, const shm_cont_options *opt, const dou
     memcpy(t, tn, n * sizeof *t);
     memcpy(tf0, tf1, nt * sizeof *tf0);
     have_tests = 1;
-    if (iters <= opt->fast_iter)
-      ds = copysign(fmin(fabs(ds) * GROW, opt->ds_max), ds);
-    else if (iters > opt->fast_iter + 2)
-      ds *= SHRINK;
+    ds = arc_next_ds(&w.ctl, ds, iters, cosang);
   }
 done:
   free(mem);
