@@ -13,90 +13,33 @@
  * so dg/domega = i w^H v and dg/dp_j = -w^H (dJ/dp_j) v, dJ/dp_j by central
  * differences (step eps^(1/3) max(|p_j|, box width); the error only slows
  * Newton, it does not move the solution, whose residual is exact).
- * Linear algebra: complex LU with partial pivoting (small n). */
+ * Linear algebra: complex LU with partial pivoting (LAPACK, src/linear);
+ * Newton and the tangent of the defining system are the pseudo-arclength
+ * engine's (src/arclength), rows equilibrated. */
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "internal.h"
+#include "linear/dense.h"
 #include "shimmy/linear.h"
 
-/* --- complex LU ---------------------------------------------------------- */
+/* --- complex LU (LAPACK, src/linear) ------------------------------------ */
 
-/* PA = LU in place; piv[k]: row swapped with k. Returns 1 on a zero pivot
- * (replaced by a tiny one so that inverse iteration still works). */
-static int clu_factor(size_t N, double complex *A, size_t *piv) {
-  int singular = 0;
+/* PA = LU in place. Returns 1 on a zero pivot, replaced by a tiny one so
+ * that inverse iteration still works. */
+static int clu_factor(size_t N, double complex *A, int *piv) {
+  if (shm_zlu_factor(N, A, piv) == 0)
+    return 0;
   double amax = 0.0;
   for (size_t i = 0; i < N * N; i++)
     amax = fmax(amax, cabs(A[i]));
   const double tiny = (amax > 0 ? amax : 1.0) * DBL_EPSILON * DBL_EPSILON;
-  for (size_t k = 0; k < N; k++) {
-    size_t r = k;
-    double best = cabs(A[k * N + k]);
-    for (size_t i = k + 1; i < N; i++)
-      if (cabs(A[i * N + k]) > best) {
-        best = cabs(A[i * N + k]);
-        r = i;
-      }
-    piv[k] = r;
-    if (r != k)
-      for (size_t j = 0; j < N; j++) {
-        const double complex t = A[k * N + j];
-        A[k * N + j] = A[r * N + j];
-        A[r * N + j] = t;
-      }
-    if (best == 0.0) {
-      singular = 1;
-      A[k * N + k] = tiny;
-    }
-    const double complex d = A[k * N + k];
-    for (size_t i = k + 1; i < N; i++) {
-      const double complex l = A[i * N + k] / d;
-      A[i * N + k] = l;
-      if (l != 0)
-        for (size_t j = k + 1; j < N; j++)
-          A[i * N + j] -= l * A[k * N + j];
-    }
-  }
-  return singular;
-}
-
-/* Solve A x = b with the factors; x overwrites b. */
-static void clu_solve(size_t N, const double complex *A, const size_t *piv, double complex *b) {
   for (size_t k = 0; k < N; k++)
-    if (piv[k] != k) {
-      const double complex t = b[k];
-      b[k] = b[piv[k]];
-      b[piv[k]] = t;
-    }
-  for (size_t i = 1; i < N; i++)
-    for (size_t j = 0; j < i; j++)
-      b[i] -= A[i * N + j] * b[j];
-  for (size_t i = N; i-- > 0;) {
-    for (size_t j = i + 1; j < N; j++)
-      b[i] -= A[i * N + j] * b[j];
-    b[i] /= A[i * N + i];
-  }
-}
-
-/* Solve A^H x = b: A = P^T L U, so U^H L^H (P x) = b. */
-static void clu_solve_h(size_t N, const double complex *A, const size_t *piv, double complex *b) {
-  for (size_t i = 0; i < N; i++) {
-    for (size_t j = 0; j < i; j++)
-      b[i] -= conj(A[j * N + i]) * b[j];
-    b[i] /= conj(A[i * N + i]);
-  }
-  for (size_t i = N; i-- > 0;)
-    for (size_t j = i + 1; j < N; j++)
-      b[i] -= conj(A[j * N + i]) * b[j];
-  for (size_t k = N; k-- > 0;)
-    if (piv[k] != k) {
-      const double complex t = b[k];
-      b[k] = b[piv[k]];
-      b[piv[k]] = t;
-    }
+    if (A[k * N + k] == 0.0)
+      A[k * N + k] = tiny;
+  return 1;
 }
 
 static double cnorm(size_t n, const double complex *v) {
@@ -282,12 +225,12 @@ int bnd_g(bnd_ctx *ctx, const double *X, double omega, double complex *g, double
   for (size_t i = 0; i < N; i++)
     ctx->v[i] = 0.0;
   ctx->v[n] = 1.0;
-  clu_solve(N, ctx->B, ctx->piv, ctx->v);
+  shm_zlu_solve(N, ctx->B, ctx->piv, 0, ctx->v);
   *g = ctx->v[n];
   for (size_t i = 0; i < N; i++)
     ctx->w[i] = 0.0;
   ctx->w[n] = 1.0;
-  clu_solve_h(N, ctx->B, ctx->piv, ctx->w);
+  shm_zlu_solve(N, ctx->B, ctx->piv, 1, ctx->w);
   for (size_t i = 0; i < N; i++)
     if (!isfinite(creal(ctx->v[i])) || !isfinite(cimag(ctx->v[i])) ||
         !isfinite(creal(ctx->w[i])) || !isfinite(cimag(ctx->w[i])))
@@ -337,8 +280,8 @@ int bnd_border_init(bnd_ctx *ctx, const double *X, double omega) {
   for (size_t i = 0; i < n; i++)
     v[i] = w[i] = 1.0 + 0.1 * (double)i; /* not orthogonal to a null vector, generically */
   for (int it = 0; it < 3; it++) {
-    clu_solve(n, M, ctx->piv, v);
-    clu_solve_h(n, M, ctx->piv, w);
+    shm_zlu_solve(n, M, ctx->piv, 0, v);
+    shm_zlu_solve(n, M, ctx->piv, 1, w);
     const double nv = cnorm(n, v), nw = cnorm(n, w);
     if (!(nv > 0 && isfinite(nv) && nw > 0 && isfinite(nw)))
       return 1;
@@ -388,123 +331,44 @@ int bnd_sys_eval(bnd_sys *s, const double *u, double *F, double *DF) {
   return 0;
 }
 
-int bnd_solve_small(size_t m, double *A, double *b, double rel) {
-  double amax = 0.0;
-  for (size_t i = 0; i < m * m; i++)
-    amax = fmax(amax, fabs(A[i]));
-  if (!(amax > 0.0) || !isfinite(amax))
-    return 1;
-  for (size_t k = 0; k < m; k++) {
-    size_t r = k;
-    for (size_t i = k + 1; i < m; i++)
-      if (fabs(A[i * m + k]) > fabs(A[r * m + k]))
-        r = i;
-    if (fabs(A[r * m + k]) <= rel * amax)
-      return 1;
-    if (r != k) {
-      for (size_t j = 0; j < m; j++) {
-        const double t = A[k * m + j];
-        A[k * m + j] = A[r * m + j];
-        A[r * m + j] = t;
-      }
-      const double t = b[k];
-      b[k] = b[r];
-      b[r] = t;
-    }
-    for (size_t i = k + 1; i < m; i++) {
-      const double l = A[i * m + k] / A[k * m + k];
-      for (size_t j = k; j < m; j++)
-        A[i * m + j] -= l * A[k * m + j];
-      b[i] -= l * b[k];
-    }
-  }
-  for (size_t i = m; i-- > 0;) {
-    for (size_t j = i + 1; j < m; j++)
-      b[i] -= A[i * m + j] * b[j];
-    b[i] /= A[i * m + i];
-  }
-  return 0;
+/* The engine's view of the defining system: eval is bnd_sys_eval, and
+ * Newton has converged when no unknown moved by more than tol (diverging
+ * when one moved by more than half the box). */
+static int arc_eval(void *ctx, const double *u, double *F, double *DF, int full) {
+  (void)full;
+  return bnd_sys_eval(((bnd_arc *)ctx)->s, u, F, DF);
 }
 
-/* Row-scaled solve: each equation row divided by its largest entry, so that
- * the singularity test does not depend on the scale of g. */
+static int arc_converged(void *ctx, const double *u, const double *d) {
+  (void)u;
+  const bnd_arc *a = ctx;
+  double dmax = 0.0;
+  for (size_t j = 0; j < a->s->m; j++)
+    dmax = fmax(dmax, fabs(d[j]));
+  return dmax > 0.5 ? -1 : dmax <= a->tol;
+}
+
+void bnd_arc_init(bnd_arc *a, bnd_sys *s, double tol) {
+  a->s = s;
+  a->tol = tol;
+  a->sys = (arc_system){s->m, s->neq, a, arc_eval, arc_converged, 1, 1e-13};
+  a->w = (arc_work){a->F, a->DF, a->A, a->b, a->ipiv};
+}
+
 int bnd_newton(bnd_sys *s, double *u, const double *a, double a0, double tol, int max_iter,
                int *iters) {
-  const size_t m = s->m, neq = s->neq;
-  double F[2], DF[6], A[9], r[3];
-  *iters = 0;
-  for (int it = 0; it < max_iter; it++) {
-    const int st = bnd_sys_eval(s, u, F, DF);
-    if (st < 0)
-      return -1;
-    if (st > 0)
-      return 2;
-    for (size_t i = 0; i < neq; i++) {
-      double rmax = 0.0;
-      for (size_t j = 0; j < m; j++)
-        rmax = fmax(rmax, fabs(DF[i * m + j]));
-      if (!(rmax > 0.0))
-        return 2;
-      for (size_t j = 0; j < m; j++)
-        A[i * m + j] = DF[i * m + j] / rmax;
-      r[i] = -F[i] / rmax;
-    }
-    if (a) {
-      double au = 0.0;
-      for (size_t j = 0; j < m; j++) {
-        A[neq * m + j] = a[j];
-        au += a[j] * u[j];
-      }
-      r[neq] = a0 - au;
-    }
-    if (bnd_solve_small(m, A, r, 1e-13))
-      return 2;
-    double dmax = 0.0;
-    for (size_t j = 0; j < m; j++) {
-      u[j] += r[j];
-      dmax = fmax(dmax, fabs(r[j]));
-    }
-    *iters = it + 1;
-    if (!isfinite(dmax) || dmax > 0.5)
-      return 1;
-    if (dmax <= tol)
-      return 0;
-  }
-  return 1;
+  bnd_arc e;
+  bnd_arc_init(&e, s, tol);
+  double ref[3] = {0, 0, 0};
+  for (size_t j = 0; a && j < s->m; j++)
+    ref[j] = a0 * a[j];
+  const int r = arc_newton(&e.sys, &e.w, u, a, ref, max_iter, iters);
+  return r == ARC_OK ? 0 : r == ARC_FAIL ? -1 : r == ARC_SINGULAR ? 2 : 1;
 }
 
 int bnd_tangent(bnd_sys *s, const double *u, const double *prev, double *t) {
-  double F[2], DF[6];
-  const int st = bnd_sys_eval(s, u, F, DF);
-  if (st < 0)
-    return -1;
-  if (st > 0)
-    return 2;
-  double nrm = 0.0, scale;
-  if (s->m == 2) {
-    t[0] = -DF[1];
-    t[1] = DF[0];
-    scale = hypot(DF[0], DF[1]);
-  } else {
-    const double *r0 = DF, *r1 = DF + 3;
-    t[0] = r0[1] * r1[2] - r0[2] * r1[1];
-    t[1] = r0[2] * r1[0] - r0[0] * r1[2];
-    t[2] = r0[0] * r1[1] - r0[1] * r1[0];
-    scale = sqrt(r0[0] * r0[0] + r0[1] * r0[1] + r0[2] * r0[2]) *
-            sqrt(r1[0] * r1[0] + r1[1] * r1[1] + r1[2] * r1[2]);
-  }
-  for (size_t j = 0; j < s->m; j++)
-    nrm += t[j] * t[j];
-  nrm = sqrt(nrm);
-  if (!(nrm > 1e-12 * scale) || !isfinite(nrm))
-    return 2;
-  double dot = 0.0;
-  for (size_t j = 0; j < s->m; j++) {
-    t[j] /= nrm;
-    dot += prev ? t[j] * prev[j] : 1.0;
-  }
-  if (dot < 0)
-    for (size_t j = 0; j < s->m; j++)
-      t[j] = -t[j];
-  return 0;
+  bnd_arc e;
+  bnd_arc_init(&e, s, 0.0);
+  const int r = arc_tangent(&e.sys, &e.w, u, prev, t, NULL);
+  return r == ARC_OK ? 0 : r == ARC_FAIL ? -1 : 2;
 }

@@ -5,6 +5,7 @@
 #include <complex.h>
 #include <stddef.h>
 
+#include "arclength/arclength.h"
 #include "shimmy/boundary.h"
 
 /* A model restricted to a line or a plane of parameters. Free parameters are
@@ -22,7 +23,7 @@ typedef struct {
   /* workspaces */
   double *p, *x, *J, *Jp, *Jm, *re, *im;
   double complex *B, *v, *w, *b, *c, *t1;
-  size_t *piv;
+  int *piv;
   long n_eval;
   shm_error err; /* last evaluation failure */
 } bnd_ctx;
@@ -69,17 +70,29 @@ typedef struct {
 
 /* F and its Jacobian DF (neq x m, row-major) at u; 0, 1 singular border, -1 model. */
 int bnd_sys_eval(bnd_sys *s, const double *u, double *F, double *DF);
-/* Newton from u (overwritten). Returns 0 converged, 1 not converged, 2
- * singular, -1 model failure; *iters the iterations used. */
+
+/* The defining system for the pseudo-arclength engine (src/arclength), with
+ * its work space: Newton converged when no unknown moves by more than tol,
+ * rows equilibrated, singular below a relative pivot of 1e-13. */
+typedef struct {
+  bnd_sys *s;
+  double tol;
+  arc_system sys;
+  arc_work w;
+  double F[3], DF[9], A[9], b[3];
+  int ipiv[3];
+} bnd_arc;
+void bnd_arc_init(bnd_arc *a, bnd_sys *s, double tol);
+
+/* Newton from u (overwritten) with the engine; a: a unit vector or NULL.
+ * Returns 0 converged, 1 not converged, 2 singular, -1 model failure;
+ * *iters the iterations used. */
 int bnd_newton(bnd_sys *s, double *u, const double *a, double a0, double tol, int max_iter,
                int *iters);
 /* Unit tangent of the solution curve at u (null vector of DF, m = neq + 1),
- * oriented along `prev` when given. 0, or 2 singular, -1 model failure. */
+ * oriented along `prev` when given, else so that det [DF; t^T] > 0. 0, or 2
+ * singular, -1 model failure. */
 int bnd_tangent(bnd_sys *s, const double *u, const double *prev, double *t);
-
-/* Small dense real solve A x = b (m <= 4), partial pivoting; nonzero if
- * singular relative to `rel`. A, b overwritten; solution in b. */
-int bnd_solve_small(size_t m, double *A, double *b, double rel);
 
 /* A traced branch in box-scaled unknowns (u per point: X, Y, Omega). */
 typedef struct {

@@ -1,15 +1,17 @@
-/* trace.c: pseudo-arclength continuation of one half-branch of a boundary.
+/* trace.c: one half-branch of a boundary, by pseudo-arclength continuation.
  *
- * Unknowns u = (X, Y[, Omega]) in box-scaled units. Predictor: the unit
- * tangent t (null vector of DF) times the step h; corrector: Newton on
- * F(u) = 0 with the arclength condition t . (u - u_pred) = 0 (Keller 1977;
- * Seydel, Practical Bifurcation and Stability Analysis, ch. 4). Step control:
- * halve on Newton failure or when the tangent turns by more than max_angle,
- * grow by 1.5 (up to step_max) after quick convergence and a small turn.
- * Turning points need nothing special in this parametrisation. The branch
- * ends exactly on the box (a Newton solve with the edge coordinate fixed),
- * at Omega = 0 (the complex-root curve meets a real-root curve), when it
- * returns to its start (closed curve), or on failure at the smallest step. */
+ * Unknowns u = (X, Y[, Omega]) in box-scaled units; the steps are the
+ * pseudo-arclength engine's (src/arclength: Keller's predictor-corrector
+ * with the bordered corrector and tangent, Allgower & Georg, Numerical
+ * Continuation Methods, ch. 2), on the defining system of bordered.c.
+ * Step control: from step_init; halve when Newton fails or the tangent
+ * turns by more than max_angle; grow by 1.5 (up to step_max) after at most
+ * 3 Newton iterations and a turn below max_angle / 2, shrink by 0.7 after 6
+ * or more. Turning points need nothing special in this parametrisation. The
+ * branch ends exactly on the box (a Newton solve with the edge coordinate
+ * fixed), at Omega = 0 (the complex-root curve meets a real-root curve),
+ * when it returns to its start (closed curve), or on failure at the
+ * smallest step. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -121,7 +123,10 @@ static int inside(const double *u, size_t m) {
 void bnd_trace(bnd_sys *s, const double *u0, int dir, const shm_boundary_options *opt,
                bnd_half *h) {
   const size_t m = s->m;
-  double u[3], t[3], t0[3], u1[3], t1[3], up[3];
+  /* all three entries defined also for m = 2: the compiler may test u1[2]
+   * ahead of locate_exit's loop (which never uses it then) */
+  double u[3] = {0, 0, 0}, t[3] = {0, 0, 0}, t0[3], u1[3] = {0, 0, 0}, t1[3] = {0, 0, 0},
+         up[3] = {0, 0, 0};
   memset(h, 0, sizeof *h);
   h->end = SHM_END_EVAL;
   memcpy(u, u0, m * sizeof *u);
@@ -139,6 +144,10 @@ void bnd_trace(bnd_sys *s, const double *u0, int dir, const shm_boundary_options
   for (size_t j = 0; j < m; j++)
     t[j] *= dir;
   memcpy(t0, t, sizeof t);
+  bnd_arc e;
+  bnd_arc_init(&e, s, opt->newton_tol);
+  const arc_control ctl = {opt->step_min, opt->step_max, 1.5, 0.7, 3, cos(0.5 * opt->max_angle),
+                           6, cos(opt->max_angle), 0.0};
   double step = opt->step_init, arc = 0.0;
   const long max_tries = (long)(opt->max_points * 20 + 1000);
   for (long tries = 0; tries < max_tries; tries++) {
@@ -146,44 +155,36 @@ void bnd_trace(bnd_sys *s, const double *u0, int dir, const shm_boundary_options
       end_with(h, SHM_END_MAX_POINTS, s, u, NULL);
       return;
     }
-    for (size_t j = 0; j < m; j++)
-      up[j] = u1[j] = u[j] + step * t[j];
-    double a0 = 0.0;
-    for (size_t j = 0; j < m; j++)
-      a0 += t[j] * up[j];
     int iters = 0;
-    r = bnd_newton(s, u1, t, a0, opt->newton_tol, opt->newton_max_iter, &iters);
-    if (r == 0)
-      r = bnd_tangent(s, u1, t, t1);
-    if (r < 0) {
+    double cosang = 1.0;
+    r = arc_step(&e.sys, &e.w, &ctl, u, t, step, opt->newton_max_iter, up, u1, t1, &iters, NULL,
+                 &cosang);
+    if (r == ARC_FAIL) {
       end_with(h, SHM_END_EVAL, s, u, s->ctx->err.msg);
       return;
     }
-    double angle = 0.0;
-    if (r == 0) {
-      double dot = 0.0;
-      for (size_t j = 0; j < m; j++)
-        dot += t[j] * t1[j];
-      angle = acos(fmin(1.0, fmax(-1.0, dot)));
-    }
-    if (r != 0 || (angle > opt->max_angle && step > opt->step_min)) {
+    if (r == ARC_REJECTED) {
       step *= 0.5;
-      if (step < opt->step_min) {
-        end_with(h, r == 2 ? SHM_END_SINGULAR : SHM_END_NEWTON, s, u,
-                 r == 2 ? "the defining system is singular" : "no convergence");
+      continue;
+    }
+    if (r != ARC_OK) {
+      if (arc_halve(&ctl, &step)) {
+        const int singular = r == ARC_SINGULAR || r == ARC_SINGULAR_TANGENT;
+        end_with(h, singular ? SHM_END_SINGULAR : SHM_END_NEWTON, s, u,
+                 singular ? "the defining system is singular" : "no convergence");
         return;
       }
       continue;
     }
     const double seg = dist(u, u1, m);
     if (!inside(u1, m)) {
-      double e[3];
+      double ex[3];
       size_t which;
-      if (locate_exit(s, u, u1, opt, e, &which) != 0) {
+      if (locate_exit(s, u, u1, opt, ex, &which) != 0) {
         end_with(h, SHM_END_NEWTON, s, u, "could not locate the exit from the box");
         return;
       }
-      if (dist(e, u, m) > 1e-12 && push(h, e, m)) {
+      if (dist(ex, u, m) > 1e-12 && push(h, ex, m)) {
         end_with(h, SHM_END_EVAL, s, u, "out of memory");
         return;
       }
@@ -215,10 +216,7 @@ void bnd_trace(bnd_sys *s, const double *u0, int dir, const shm_boundary_options
     bnd_border_update(s->ctx);
     memcpy(u, u1, m * sizeof *u);
     memcpy(t, t1, m * sizeof *t);
-    if (iters <= 3 && angle < 0.5 * opt->max_angle)
-      step = fmin(1.5 * step, opt->step_max);
-    else if (iters >= 6)
-      step *= 0.7;
+    step = arc_next_ds(&ctl, step, iters, cosang);
   }
   end_with(h, SHM_END_NEWTON, s, u, "too many rejected steps");
 }

@@ -3,6 +3,7 @@
  * Users' Guide, 3rd ed., SIAM 1999). */
 #include "linear/dense.h"
 
+#include <complex.h>
 #include <lapacke.h>
 #include <math.h>
 
@@ -13,15 +14,55 @@ int shm_linear_solve(size_t n, double *A, double *b, int *ipiv) {
   return (int)LAPACKE_dgesv(LAPACK_ROW_MAJOR, ln, 1, A, ln, (lapack_int *)ipiv, b, 1);
 }
 
+/* The LU functions keep the factors in LAPACK's own (column-major) layout:
+ * the row-major A is transposed in place once, and LAPACK is called with no
+ * copies (LAPACKE's row-major interface would allocate and transpose the
+ * matrix at every factorisation and every solve, which costs more than the
+ * arithmetic at the sizes used here). The numbers are those of LAPACKE's
+ * row-major calls: the same matrix reaches the same LAPACK routine. NaN
+ * entries are refused, as LAPACKE does (-1). */
+static void transpose_in_place(size_t n, double *A) {
+  for (size_t i = 0; i < n; i++)
+    for (size_t j = i + 1; j < n; j++) {
+      const double t = A[i * n + j];
+      A[i * n + j] = A[j * n + i];
+      A[j * n + i] = t;
+    }
+}
+
+static void ztranspose_in_place(size_t n, double complex *A) {
+  for (size_t i = 0; i < n; i++)
+    for (size_t j = i + 1; j < n; j++) {
+      const double complex t = A[i * n + j];
+      A[i * n + j] = A[j * n + i];
+      A[j * n + i] = t;
+    }
+}
+
+static int has_nan(size_t n, const double *x) {
+  for (size_t i = 0; i < n; i++)
+    if (isnan(x[i]))
+      return 1;
+  return 0;
+}
+
 int shm_lu_factor(size_t n, double *A, int *ipiv) {
+  if (has_nan(n * n, A))
+    return -1;
+  transpose_in_place(n, A);
   const lapack_int ln = (lapack_int)n;
-  return (int)LAPACKE_dgetrf(LAPACK_ROW_MAJOR, ln, ln, A, ln, (lapack_int *)ipiv);
+  /* dgetrf2: the recursive LU that dgetrf runs below its block size (64 in
+   * the reference LAPACK, above every size used here), without dgetrf's
+   * query of that size */
+  return (int)LAPACKE_dgetrf2_work(LAPACK_COL_MAJOR, ln, ln, A, ln, (lapack_int *)ipiv);
 }
 
 int shm_lu_solve(size_t n, const double *LU, const int *ipiv, int transpose, double *b) {
+  if (has_nan(n, b))
+    return -1;
   const lapack_int ln = (lapack_int)n;
-  return (int)LAPACKE_dgetrs(LAPACK_ROW_MAJOR, transpose ? 'T' : 'N', ln, 1, LU, ln,
-                             (const lapack_int *)ipiv, b, 1);
+  return (int)LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, transpose ? 'T' : 'N', ln, 1, LU, ln,
+                                  (const lapack_int *)ipiv, b, ln);
 }
 
 double shm_lu_det(size_t n, const double *LU, const int *ipiv) {
@@ -42,15 +83,23 @@ double shm_lu_min_pivot(size_t n, const double *LU) {
 }
 
 int shm_zlu_factor(size_t n, double complex *A, int *ipiv) {
+  for (size_t i = 0; i < n * n; i++)
+    if (isnan(creal(A[i])) || isnan(cimag(A[i])))
+      return -1;
+  ztranspose_in_place(n, A);
   const lapack_int ln = (lapack_int)n;
-  return (int)LAPACKE_zgetrf(LAPACK_ROW_MAJOR, ln, ln, A, ln, (lapack_int *)ipiv);
+  /* zgetf2: the unblocked LU (rank-one updates), the cheapest of LAPACK's
+   * for the 4 x 4 to 6 x 6 matrices that the boundary tracer factors at
+   * every evaluation (the recursive zgetrf2 spends more on its calls than
+   * on the arithmetic at these sizes) */
+  return (int)LAPACKE_zgetf2_work(LAPACK_COL_MAJOR, ln, ln, A, ln, (lapack_int *)ipiv);
 }
 
 int shm_zlu_solve(size_t n, const double complex *LU, const int *ipiv, int conj_transpose,
                   double complex *b) {
   const lapack_int ln = (lapack_int)n;
-  return (int)LAPACKE_zgetrs(LAPACK_ROW_MAJOR, conj_transpose ? 'C' : 'N', ln, 1, LU, ln,
-                             (const lapack_int *)ipiv, b, 1);
+  return (int)LAPACKE_zgetrs_work(LAPACK_COL_MAJOR, conj_transpose ? 'C' : 'N', ln, 1, LU, ln,
+                                  (const lapack_int *)ipiv, b, ln);
 }
 
 int shm_linear_zsolve(size_t n, double complex *A, double complex *b, int *ipiv) {

@@ -15,7 +15,9 @@
  * factors, b by x. */
 int shm_linear_solve(size_t n, double *A, double *b, int *ipiv);
 
-/* PA = LU in place (dgetrf). A k > 0 return is a zero pivot; the factors are
+/* PA = LU of the row-major A (dgetrf), the factors in place in LAPACK's
+ * column-major layout (for shm_lu_solve, shm_lu_det, shm_lu_min_pivot; the
+ * diagonal is U's). A k > 0 return is a zero pivot U(k,k); the factors are
  * still complete (LAPACK finishes the factorisation). */
 int shm_lu_factor(size_t n, double *A, int *ipiv);
 /* With the factors: A x = b (transpose 0) or A^T x = b (transpose 1),
@@ -26,8 +28,8 @@ double shm_lu_det(size_t n, const double *LU, const int *ipiv);
 /* min |U(k,k)|: the test of near-singularity relative to a matrix scale. */
 double shm_lu_min_pivot(size_t n, const double *LU);
 
-/* The complex counterparts (zgetrf, zgetrs): conj_transpose 1 solves
- * A^H x = b. */
+/* The complex counterparts (zgetrf, zgetrs), the same layout; conj_transpose
+ * 1 solves A^H x = b. */
 int shm_zlu_factor(size_t n, double complex *A, int *ipiv);
 int shm_zlu_solve(size_t n, const double complex *LU, const int *ipiv, int conj_transpose,
                   double complex *b);
