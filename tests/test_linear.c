@@ -1,9 +1,13 @@
-/* test_linear.c: eigenvalues (LAPACK) against closed forms, and the paper's
- * statements on linear stability checked by computation (MODEL.md s. 2). */
+/* test_linear.c: eigenvalues (LAPACK) and the dense solvers of src/linear
+ * against closed forms and hand-worked solutions, and the paper's statements
+ * on linear stability checked by computation (MODEL.md s. 2). */
+#include <complex.h>
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "check.h"
+#include "linear/dense.h"
 #include "shimmy/shimmy.h"
 
 static const shm_model *M;
@@ -71,6 +75,70 @@ static void test_companion(void) {
   CHECK_STATUS(shm_poly_roots(2, c0, re, im, &err), SHM_EINVAL);
 }
 
+/* The dense solvers of src/linear against solutions worked by hand. */
+static void test_dense(void) {
+  /* 2x + y + z = 5, 4x - 6y = -2, -2x + 7y + 2z = 9: x = (1, 1, 2), det -16
+   * (cofactors along the first row: 2 (-12) - 1 (8) + 1 (16)); the first
+   * pivot is the 4 of row 2. */
+  const double A0[9] = {2, 1, 1, 4, -6, 0, -2, 7, 2};
+  double A[9], b[3] = {5, -2, 9};
+  int piv[3];
+  memcpy(A, A0, sizeof A);
+  CHECK(shm_linear_solve(3, A, b, piv) == 0);
+  CHECK_CLOSE(b[0], 1, 1e-15, 0);
+  CHECK_CLOSE(b[1], 1, 1e-15, 0);
+  CHECK_CLOSE(b[2], 2, 1e-15, 0);
+  memcpy(A, A0, sizeof A);
+  CHECK(shm_lu_factor(3, A, piv) == 0);
+  CHECK_CLOSE(shm_lu_det(3, A, piv), -16, 1e-15, 0);
+  CHECK_CLOSE(shm_lu_min_pivot(3, A), 1.0, 1e-15, 0); /* U = [4 -6 0; 0 4 1; 0 0 1], one swap */
+  double x[3] = {5, -2, 9};
+  CHECK(shm_lu_solve(3, A, piv, 0, x) == 0);
+  CHECK_CLOSE(x[2], 2, 1e-15, 0);
+  /* A^T y = (4, 10, 7), the column sums weighted by y = (1, 2, 3) */
+  double y[3] = {4, 10, 7};
+  CHECK(shm_lu_solve(3, A, piv, 1, y) == 0);
+  CHECK_CLOSE(y[0], 1, 1e-15, 0);
+  CHECK_CLOSE(y[1], 2, 1e-15, 0);
+  CHECK_CLOSE(y[2], 3, 1e-15, 0);
+  /* singular: the second row twice the first */
+  double S[4] = {1, 2, 2, 4};
+  CHECK(shm_lu_factor(2, S, piv) > 0);
+  /* Complex: A = [1 2i; 3 4], z = (1 + i, 2 - i): A z = (3 + 5i, 11 - i),
+   * A^H z = (7 - 2i, 10 - 6i). */
+  const double complex C0[4] = {1, 2 * I, 3, 4};
+  double complex C[4], z[2] = {3 + 5 * I, 11 - I};
+  memcpy(C, C0, sizeof C);
+  CHECK(shm_linear_zsolve(2, C, z, piv) == 0);
+  CHECK(cabs(z[0] - (1 + I)) < 1e-15 && cabs(z[1] - (2 - I)) < 1e-15);
+  memcpy(C, C0, sizeof C);
+  CHECK(shm_zlu_factor(2, C, piv) == 0);
+  double complex zn[2] = {3 + 5 * I, 11 - I}, zh[2] = {7 - 2 * I, 10 - 6 * I};
+  CHECK(shm_zlu_solve(2, C, piv, 0, zn) == 0 && shm_zlu_solve(2, C, piv, 1, zh) == 0);
+  CHECK(cabs(zn[0] - (1 + I)) < 1e-15 && cabs(zn[1] - (2 - I)) < 1e-15);
+  CHECK(cabs(zh[0] - (1 + I)) < 1e-15 && cabs(zh[1] - (2 - I)) < 1e-15);
+  /* Least squares: the line c0 + c1 t through (0, 1), (1, 2), (2, 4); the
+   * normal equations [3 3; 3 5] c = (7, 10) give c = (5/6, 3/2). */
+  double L[6] = {1, 0, 1, 1, 1, 2}, r[3] = {1, 2, 4};
+  CHECK(shm_linear_lstsq(3, 2, L, r) == 0);
+  CHECK_CLOSE(r[0], 5.0 / 6.0, 1e-14, 0);
+  CHECK_CLOSE(r[1], 1.5, 1e-14, 0);
+  /* SVD of [0 -2; 3 0]: singular values 3, 2 */
+  double Q[4] = {0, -2, 3, 0}, sv[2], U[4], VT[4];
+  CHECK(shm_linear_svd(2, Q, sv, U, VT) == 0);
+  CHECK_CLOSE(sv[0], 3, 1e-15, 0);
+  CHECK_CLOSE(sv[1], 2, 1e-15, 0);
+  /* Eigenvectors of [1 1; 0 2]: lambda 1 with (1, 0), lambda 2 with (1, 1)/sqrt 2 */
+  double E[4] = {1, 1, 0, 2}, wr[2], wi[2], VR[4];
+  CHECK(shm_linear_eig_vectors(2, E, wr, wi, NULL, VR) == 0);
+  for (int j = 0; j < 2; j++) {
+    const double lam = wr[j], v0 = VR[j], v1 = VR[2 + j];
+    CHECK(wi[j] == 0.0 && (fabs(lam - 1) < 1e-15 || fabs(lam - 2) < 1e-15));
+    CHECK_CLOSE(fabs(v0), lam == 1 ? 1 : sqrt(0.5), 1e-15, 0);
+    CHECK_CLOSE(fabs(v1), lam == 1 ? 0 : sqrt(0.5), 0, 1e-15);
+  }
+}
+
 static void test_paper_statements(void) {
   shm_params *ps = shm_params_create(M);
   shm_params_finish(ps, NULL);
@@ -120,6 +188,7 @@ static void test_paper_statements(void) {
 int main(void) {
   M = shm_model_find("somieski");
   test_companion();
+  test_dense();
   test_paper_statements();
   return check_summary("test_linear");
 }

@@ -22,11 +22,11 @@
  * side-force region; the atan slip angle and the sine-arch moment give the
  * cubic terms). */
 #include <complex.h>
-#include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "linear/dense.h"
 #include "shimmy/continuation.h"
 #include "shimmy/linear.h"
 
@@ -35,42 +35,6 @@
 #define HOPF_H_MIN 1e-7
 
 typedef double complex cplx;
-
-/* Solve the complex n x n system M z = b by Gaussian elimination with
- * partial pivoting (M destroyed). -1 if singular. */
-static int csolve(size_t n, cplx *M, cplx *b) {
-  for (size_t k = 0; k < n; k++) {
-    size_t piv = k;
-    for (size_t i = k + 1; i < n; i++)
-      if (cabs(M[i * n + k]) > cabs(M[piv * n + k]))
-        piv = i;
-    if (cabs(M[piv * n + k]) == 0.0)
-      return -1;
-    if (piv != k) {
-      for (size_t j = 0; j < n; j++) {
-        const cplx t = M[k * n + j];
-        M[k * n + j] = M[piv * n + j];
-        M[piv * n + j] = t;
-      }
-      const cplx t = b[k];
-      b[k] = b[piv];
-      b[piv] = t;
-    }
-    for (size_t i = k + 1; i < n; i++) {
-      const cplx l = M[i * n + k] / M[k * n + k];
-      for (size_t j = k; j < n; j++)
-        M[i * n + j] -= l * M[k * n + j];
-      b[i] -= l * b[k];
-    }
-  }
-  for (size_t k = n; k-- > 0;) {
-    cplx s = b[k];
-    for (size_t j = k + 1; j < n; j++)
-      s -= M[k * n + j] * b[j];
-    b[k] = s / M[k * n + k];
-  }
-  return 0;
-}
 
 typedef struct {
   const shm_model *m;
@@ -222,13 +186,14 @@ static shm_status lyapunov(const shm_model *m, const double *p, const double *x,
   for (size_t i = 0; i < n * n; i++)
     Mx[i] = A[i];
   memcpy(r1, Bqqb, n * sizeof *r1);
-  if (csolve(n, Mx, r1) != 0)
+  int piv[NMAX];
+  if (shm_linear_zsolve(n, Mx, r1, piv) != 0)
     return shm_error_set(err, SHM_ESOLVER, "Hopf point: singular Jacobian (a zero eigenvalue)");
   for (size_t i = 0; i < n; i++)
     for (size_t j = 0; j < n; j++)
       Mx[i * n + j] = (i == j ? 2 * I * omega : 0) - A[i * n + j];
   memcpy(r2, Bqq, n * sizeof *r2);
-  if (csolve(n, Mx, r2) != 0)
+  if (shm_linear_zsolve(n, Mx, r2, piv) != 0)
     return shm_error_set(err, SHM_ESOLVER, "Hopf point: 2 i omega is an eigenvalue (resonance)");
   Bcplx(&bf, q, r1, t1);
   Bcplx(&bf, qb, r2, t2);
@@ -253,9 +218,7 @@ shm_status shm_hopf_analyse(const shm_model *m, const double *p, const double *x
   if (st != SHM_OK)
     return st;
   memcpy(W, A, n * n * sizeof *W);
-  const lapack_int ln = (lapack_int)n;
-  const lapack_int info =
-      LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'V', 'V', ln, W, ln, wr, wi, VL, ln, VR, ln);
+  const int info = shm_linear_eig_vectors(n, W, wr, wi, VL, VR);
   if (info != 0)
     return shm_error_set(err, SHM_ELAPACK, "Hopf point: LAPACK dgeev failed (info %d)",
                          (int)info);

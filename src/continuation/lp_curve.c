@@ -30,13 +30,13 @@
  * monodromy (the integration tolerances) - the fold's parameters to about
  * sqrt of that relative to the curvature of the branch there. */
 #include <float.h>
-#include <lapacke.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "continuation/branch.h"
 #include "continuation/pal.h"
+#include "linear/dense.h"
 
 #define NMAX SHM_ORBIT_MAX_STATES
 /* The curve stops where the cycle's largest state half-range falls below
@@ -125,7 +125,7 @@ static shm_status lp_border(const lp_ctx *c, const double *A, double *v, double 
                             shm_error *err) {
   const size_t na = c->n + 1, nb = na + 1;
   double B[(NMAX + 2) * (NMAX + 2)], r[2 * (NMAX + 2)];
-  lapack_int ipiv[NMAX + 2];
+  int ipiv[NMAX + 2];
   for (size_t i = 0; i < na; i++) {
     for (size_t j = 0; j < na; j++)
       B[i * nb + j] = A[i * na + j];
@@ -136,17 +136,14 @@ static shm_status lp_border(const lp_ctx *c, const double *A, double *v, double 
   /* column-major right-hand sides: r[0..nb) for B, r[nb..2nb) for B^T */
   memset(r, 0, 2 * nb * sizeof *r);
   r[na] = 1.0;
-  lapack_int info = LAPACKE_dgetrf(LAPACK_ROW_MAJOR, (lapack_int)nb, (lapack_int)nb, B,
-                                   (lapack_int)nb, ipiv);
+  int info = shm_lu_factor(nb, B, ipiv);
   if (info == 0)
-    info = LAPACKE_dgetrs(LAPACK_ROW_MAJOR, 'N', (lapack_int)nb, 1, B, (lapack_int)nb, ipiv, r,
-                          1);
+    info = shm_lu_solve(nb, B, ipiv, 0, r);
   double rt[NMAX + 2];
   memset(rt, 0, nb * sizeof *rt);
   rt[na] = 1.0;
   if (info == 0)
-    info = LAPACKE_dgetrs(LAPACK_ROW_MAJOR, 'T', (lapack_int)nb, 1, B, (lapack_int)nb, ipiv, rt,
-                          1);
+    info = shm_lu_solve(nb, B, ipiv, 1, rt);
   if (info != 0)
     return shm_error_set(err, SHM_ESOLVER,
                          "LP curve: singular bordered matrix (the fold is degenerate: a cusp "
@@ -334,13 +331,11 @@ static shm_status lp_set_reference(lp_ctx *c, const double *u, shm_error *err) {
 static shm_status lp_start_borders(lp_ctx *c, const double *u, shm_error *err) {
   const size_t na = c->n + 1;
   double A[(NMAX + 1) * (NMAX + 1)], S[NMAX + 1], U[(NMAX + 1) * (NMAX + 1)],
-      VT[(NMAX + 1) * (NMAX + 1)], sup[NMAX + 1];
+      VT[(NMAX + 1) * (NMAX + 1)];
   shm_status st = lp_matrix(c, u, A, err);
   if (st != SHM_OK)
     return st;
-  const lapack_int ln = (lapack_int)na;
-  const lapack_int info = LAPACKE_dgesvd(LAPACK_ROW_MAJOR, 'A', 'A', ln, ln, A, ln, S, U, ln, VT,
-                                         ln, sup);
+  const int info = shm_linear_svd(na, A, S, U, VT);
   if (info != 0)
     return shm_error_set(err, SHM_ELAPACK, "LP curve: LAPACK dgesvd failed (info %d)", (int)info);
   for (size_t i = 0; i < na; i++) {

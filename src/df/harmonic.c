@@ -15,10 +15,10 @@
  * describing functions have kinks, e.g. at A = delta). Reference: Gelb &
  * Vander Velde 1968, ch. 2 (limit cycles of quasi-linear systems, and the
  * Loeb stability criterion). */
-#include <lapacke.h>
 #include <math.h>
 #include <string.h>
 
+#include "linear/dense.h"
 #include "shimmy/df.h"
 
 void shm_hb_options_default(shm_hb_options *opt) {
@@ -172,9 +172,7 @@ static shm_status pair_of(const hb_setup *s, double *J, double *re, double *om, 
   const size_t n = s->n;
   double wr[SHM_HB_MAX_STATES], wi[SHM_HB_MAX_STATES], amp[SHM_HB_MAX_STATES];
   double vr[SHM_HB_MAX_STATES * SHM_HB_MAX_STATES];
-  const lapack_int ln = (lapack_int)n;
-  const lapack_int info =
-      LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'V', ln, J, ln, wr, wi, NULL, 1, vr, ln);
+  const int info = shm_linear_eig_vectors(n, J, wr, wi, NULL, vr);
   if (info != 0)
     return shm_error_set(err, SHM_ELAPACK, "harmonic balance: LAPACK dgeev failed (info = %d)",
                          (int)info);

@@ -6,10 +6,10 @@
  * c_j = b_j / a_hi^(2j). With pin_zero the constant is N(0) and only
  * c_1..c_m are fitted, to N(A) - N(0). Reference: Somieski 1997, s. VI (the
  * polynomial describing functions behind eqs. 39-40). */
-#include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
 
+#include "linear/dense.h"
 #include "shimmy/df.h"
 
 void shm_df_fit_options_default(shm_df_fit_options *opt) {
@@ -112,8 +112,7 @@ shm_status shm_df_poly_fit(shm_scalar_fn n, const void *user, const shm_df_fit_o
         M[i * nfree + j] = pw;
       b[i] = v - N0;
     }
-    const lapack_int info = LAPACKE_dgels(LAPACK_ROW_MAJOR, 'N', (lapack_int)ns,
-                                          (lapack_int)nfree, 1, M, (lapack_int)nfree, b, 1);
+    const int info = shm_linear_lstsq(ns, nfree, M, b);
     free(M);
     if (info != 0) {
       free(b);

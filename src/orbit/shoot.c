@@ -13,10 +13,10 @@
  * dgesv solves the system. Reference: Seydel, Practical Bifurcation and
  * Stability Analysis, 3rd ed., s. 7.3; Keller, Lectures on Numerical Methods
  * in Bifurcation Problems, Tata Institute 1987. */
-#include <lapacke.h>
 #include <math.h>
 #include <string.h>
 
+#include "linear/dense.h"
 #include "shimmy/linear.h"
 #include "shimmy/orbit.h"
 
@@ -200,7 +200,7 @@ shm_status shm_orbit_shoot(const shm_model *m, const double *p, const double *x_
   double x[NMAX], xt[NMAX], fg[NMAX], fT[NMAX], M[NMAX * NMAX], c[NMAX];
   double r[NMAX + 1], rt[NMAX + 1], fTt[NMAX], Mt[NMAX * NMAX], ct[NMAX];
   double A[(NMAX + 1) * (NMAX + 1)], d[NMAX + 1];
-  lapack_int ipiv[NMAX + 1];
+  int ipiv[NMAX + 1];
   const size_t nn = n + 1;
   double T = T_guess, step = HUGE_VAL;
   shm_status st = SHM_OK;
@@ -226,8 +226,7 @@ shm_status shm_orbit_shoot(const shm_model *m, const double *p, const double *x_
       A[n * nn + j] = cn > 0 ? c[j] / cn : c[j];
     A[n * nn + n] = 0.0;
     d[n] = -r[n];
-    const lapack_int info =
-        LAPACKE_dgesv(LAPACK_ROW_MAJOR, (lapack_int)nn, 1, A, (lapack_int)nn, ipiv, d, 1);
+    const int info = shm_linear_solve(nn, A, d, ipiv);
     if (info != 0) {
       st = shm_error_set(err, SHM_ESOLVER,
                          "shooting: singular Newton matrix at iteration %d (dgesv info %d): the "
