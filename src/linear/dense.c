@@ -51,10 +51,12 @@ int shm_lu_factor(size_t n, double *A, int *ipiv) {
     return -1;
   transpose_in_place(n, A);
   const lapack_int ln = (lapack_int)n;
-  /* dgetrf2: the recursive LU that dgetrf runs below its block size (64 in
-   * the reference LAPACK, above every size used here), without dgetrf's
-   * query of that size */
-  return (int)LAPACKE_dgetrf2_work(LAPACK_COL_MAJOR, ln, ln, A, ln, (lapack_int *)ipiv);
+  /* dgetf2: the unblocked LU (rank-one updates). At the sizes used here
+   * (up to a few dozen) it is cheaper than dgetrf's recursive dgetrf2 and
+   * its block-size query, and with the reference BLAS does the same
+   * operations in the same order: each entry receives its updates column
+   * by column either way (the continuation's CSVs are unchanged by it). */
+  return (int)LAPACKE_dgetf2_work(LAPACK_COL_MAJOR, ln, ln, A, ln, (lapack_int *)ipiv);
 }
 
 int shm_lu_solve(size_t n, const double *LU, const int *ipiv, int transpose, double *b) {

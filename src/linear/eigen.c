@@ -1,4 +1,5 @@
-/* eigen.c: eigenvalues by LAPACK dgeev; polynomial roots by companion matrix. */
+/* eigen.c: eigenvalues by LAPACK dgeev; polynomial roots by companion matrix
+ * (the eigenvalues of the companion matrix, Golub & Van Loan 7.4.6). */
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
@@ -23,7 +24,13 @@ static int cmp_eig(const void *a, const void *b) {
 shm_status shm_eigenvalues(size_t n, const double *A, double *re, double *im, shm_error *err) {
   if (n == 0)
     return SHM_OK;
-  double *a = malloc(n * n * sizeof *a);
+  /* The matrix in LAPACK's column-major order and dgeev's workspace, given
+   * (LAPACKE_dgeev would copy the matrix and ask dgeev for the workspace
+   * size first, more work than the eigenvalues of a 3 x 3). 4n is above
+   * dgeev's minimum 3n; more would only let dgehrd block its reduction,
+   * which it does not below n = 128. */
+  const size_t lwork = 4 * n;
+  double *a = malloc((n * n + lwork) * sizeof *a);
   cplx *ev = malloc(n * sizeof *ev);
   if (!a || !ev) {
     free(a);
@@ -36,11 +43,13 @@ shm_status shm_eigenvalues(size_t n, const double *A, double *re, double *im, sh
       free(ev);
       return shm_error_set(err, SHM_ENONFINITE, "eigenvalues: matrix entry %zu is not finite", i);
     }
-    a[i] = A[i];
   }
+  for (size_t i = 0; i < n; i++)
+    for (size_t j = 0; j < n; j++)
+      a[j * n + i] = A[i * n + j];
   const lapack_int ln = (lapack_int)n;
-  const lapack_int info =
-      LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'N', ln, a, ln, re, im, NULL, 1, NULL, 1);
+  const lapack_int info = LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', 'N', ln, a, ln, re, im, NULL,
+                                             1, NULL, 1, a + n * n, (lapack_int)lwork);
   free(a);
   if (info != 0) {
     free(ev);
