@@ -51,10 +51,11 @@ typedef struct {
   double settle_tol; /* estimated relative distance to the limit; default 1e-7 */
   size_t n_agree;    /* successive agreeing cycles required; default 3 */
   double decay_tol;  /* decayed when |x - x_eq| < decay_tol * |x0 - x_eq| (inf-norm,
-                        scaled per state by the start); default 1e-6 */
-  size_t section_state; /* the state whose maxima define the section; default 0 */
+                        scaled per state by the start); default 1e-4 */
+  size_t section_state; /* the state whose maxima define the section; default: the
+                           model's torsion angle (SHM_ROLE_TORSION_ANGLE), else 0 */
   long amp_output;   /* output whose amplitude is measured as alpha_amp, -1: none;
-                        default: the output named "alpha" if the model has one */
+                        default: the model's slip angle (SHM_ROLE_SLIP_ANGLE) if it has one */
 } shm_settle_options;
 
 void shm_settle_options_default(const shm_model *model, shm_settle_options *opt);

@@ -16,6 +16,7 @@
 #include "shimmy/somieski.h"
 #include "shimmy/status.h"
 #include "shimmy/study.h"
+#include "shimmy/study_cycles.h"
 #include "shimmy/sweep.h"
 
 #endif

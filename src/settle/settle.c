@@ -32,8 +32,11 @@ void shm_settle_options_default(const shm_model *model, shm_settle_options *opt)
   opt->settle_tol = 1e-7;
   opt->n_agree = 3;
   opt->decay_tol = 1e-4;
-  opt->section_state = 0;
-  opt->amp_output = model ? shm_model_output_index(model, "alpha") : -1;
+  /* the torsion angle's maxima and the slip angle's amplitude, where the
+   * model has them */
+  const long sec = model ? shm_model_role(model, SHM_ROLE_TORSION_ANGLE) : -1;
+  opt->section_state = sec >= 0 ? (size_t)sec : 0;
+  opt->amp_output = model ? shm_model_role(model, SHM_ROLE_SLIP_ANGLE) : -1;
 }
 
 typedef struct {

@@ -1,0 +1,193 @@
+/* study_cycles.h: limit cycles from simulation, at a point or over maps.
+ *
+ * What it answers. Where does the nonlinear gear end up when it is
+ * disturbed: on a limit cycle (shimmy: its amplitudes and frequency), back
+ * at the straight run (decayed), or nowhere yet (not settled in t_max)? At
+ * one parameter point, along one sweep, or over a map of two sweeps; from a
+ * small and/or a large disturbance, so that bistability (the two ending
+ * differently: a subcritical branch, dry friction's inner cycle) shows.
+ *
+ * How. Each point is settled by simulation (shimmy/settle.h: successive
+ * cycles at the Poincare section, maxima of the section state, must agree to
+ * settle_tol for n_agree cycles). With `polish`, each settled or nearly
+ * settled cycle is refined by shooting (shimmy/orbit.h: Newton on the
+ * initial state and the period, the phase fixed at the section) and kept
+ * only if its Floquet multipliers say it is stable, as a cycle reached by
+ * simulation must be. With `warm`, the points of the first sweep form a
+ * chain (one per value of the second sweep): each starts from its
+ * neighbour's final state, walking from the end where the linearised gear
+ * is the more unstable (there a cycle grows fastest); with warm and polish a
+ * point first tries Newton from its neighbour's refined cycle (t_end = 0,
+ * cycles = 0) and is simulated only where that gives no stable cycle.
+ * Chains (or single points without warm) run in parallel; the numbers are
+ * the same whatever the thread count.
+ *
+ *   shm_cycles_options o = shm_cycles_options_default();
+ *   o.n_sweeps = 2; o.sweep[0] = v_sweep; o.sweep[1] = k_sweep;  // shimmy/sweep.h
+ *   o.starts = SHM_CYCLES_START_LARGE; o.warm = 1;
+ *   shm_cycles_result *r = NULL;
+ *   if (shm_cycles_run(ps, &o, &r, &err) == SHM_OK) {
+ *     for (size_t i = 0; i < r->n_rows; i++) ... r->outcome[i], r->section_amp[i] ...
+ *   }
+ *   shm_cycles_free(r);
+ *
+ * Rows as they complete. on_point (optional) is called once per point, in
+ * point order, from the thread that called shm_cycles_run, as soon as that
+ * point and every point before it are done; it reads the point's rows in the
+ * result being filled (the rows of later points are not yet meaningful).
+ * A non-zero return cancels the study like the progress callback does.
+ * shm_cycles_csv_head and shm_cycles_csv_point write them (the command line
+ * streams a map's CSV this way).
+ *
+ * Roles. The default section state is the model's torsion angle
+ * (SHM_ROLE_TORSION_ANGLE; else its first state) and the measured output its
+ * slip angle (SHM_ROLE_SLIP_ANGLE; else none); the default disturbances are
+ * 0.01 and 1 (the section state's unit) on that state.
+ *
+ * Thread safety: as shimmy/study.h; the options and the sweeps they point
+ * to are read only. */
+#ifndef SHIMMY_STUDY_CYCLES_H
+#define SHIMMY_STUDY_CYCLES_H
+
+#include <stddef.h>
+
+#include "shimmy/csv.h"
+#include "shimmy/ode.h"
+#include "shimmy/params.h"
+#include "shimmy/settle.h"
+#include "shimmy/status.h"
+#include "shimmy/study.h"
+#include "shimmy/sweep.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define SHM_CYCLES_MAX_SWEEPS 2
+#define SHM_CYCLES_MAX_POINTS 1000000
+
+/* Which disturbances each point starts from (a bit set). */
+typedef enum {
+  SHM_CYCLES_START_SMALL = 1,
+  SHM_CYCLES_START_LARGE = 2,
+  SHM_CYCLES_START_BOTH = 3
+} shm_cycles_starts;
+
+/* "small" or "large" for SHM_CYCLES_START_SMALL or _LARGE. */
+const char *shm_cycles_start_name(shm_cycles_starts start);
+
+/* amp_output's default: the model's slip-angle output. */
+#define SHM_CYCLES_AUTO (-2)
+
+typedef struct shm_cycles_result shm_cycles_result;
+
+/* Called for each point in order (see the top of this file): return 0 to go
+ * on, non-zero to cancel. */
+typedef int (*shm_cycles_point_fn)(void *user, const shm_cycles_result *r, size_t point);
+
+typedef struct {
+  /* The points: the grid of the sweeps, the first varying fastest (0
+   * sweeps: the single point of the parameter set). The sweeps' values are
+   * borrowed (shm_sweep_parse); two sweeps must name different parameters;
+   * at most SHM_CYCLES_MAX_POINTS points. Default: none. */
+  size_t n_sweeps;
+  shm_sweep sweep[SHM_CYCLES_MAX_SWEEPS];
+  int starts;          /* shm_cycles_starts; default SHM_CYCLES_START_BOTH */
+  const double *small; /* [n_states] offset from each point's equilibrium (state units);
+                          NULL (default): 0.01 on the section state */
+  const double *large; /* the same; NULL (default): 1 on the section state */
+  int warm;            /* chains along the first sweep (see above); default 0 */
+  int polish;          /* refine each cycle by shooting; default 0 */
+  /* Settling (shimmy/settle.h) */
+  double t_max;        /* give up after this simulated time [s]; default 20 */
+  double settle_tol;   /* relative distance to the limit, in (0, 0.5]; default 1e-7 */
+  size_t n_agree;      /* successive agreeing cycles, >= 1; default 3 */
+  double decay_tol;    /* relative to the peak excursion; default 1e-4 */
+  long section_state;  /* state whose maxima are the section; -1 (default): see Roles */
+  long amp_output;     /* output whose amplitude is measured; -1: none;
+                          SHM_CYCLES_AUTO (default): see Roles */
+  /* Integration */
+  const shm_ode_method *method; /* NULL (default): taylor where the model gives Taylor
+                                   coefficients, else dopri5 */
+  shm_ode_options ode;          /* default: shm_ode_options_default (rtol 1e-8, atol 1e-10) */
+  const shm_ode_method *shoot_method; /* polish's integrator (it integrates variational
+                                         equations, which have no Taylor series); NULL
+                                         (default): method, dopri5 if method is taylor */
+  double shoot_tol;    /* Newton tolerance of polish, relative, > 0; default 1e-9 */
+  /* Rows as they complete; NULL: none */
+  shm_cycles_point_fn on_point;
+  void *point_user;
+  shm_study_control control;
+} shm_cycles_options;
+
+shm_cycles_options shm_cycles_options_default(void);
+
+/* The result: n_points points, each with n_starts rows (small first), row
+ * i = point * n_starts + j. Arrays are owned by the result. */
+struct shm_cycles_result {
+  size_t n_sweeps;
+  size_t sweep_param[SHM_CYCLES_MAX_SWEEPS]; /* parameter index of each sweep */
+  size_t n_points, n_starts, n_rows, n_states;
+  double *axis; /* [n_points * n_sweeps] each point's swept values, SI, point-major */
+  /* What the run used, defaults resolved */
+  size_t section_state;
+  long amp_output;                   /* -1: none */
+  const shm_ode_method *method, *shoot_method;
+  double small[SHM_SETTLE_MAX_STATES], large[SHM_SETTLE_MAX_STATES]; /* [n_states] */
+  /* Per row */
+  shm_cycles_starts *start;   /* SHM_CYCLES_START_SMALL or _LARGE */
+  shm_status *status;         /* SHM_OK, or why the point failed */
+  char **message;             /* NULL where status is SHM_OK, else the reason */
+  shm_settle_outcome *outcome;
+  double *section_amp;        /* half peak-to-peak of the section state over the last
+                                 cycle (its unit); 0 if decayed */
+  double *output_amp;         /* the same of the measured output; 0 if none or decayed */
+  double *omega;              /* 2 pi / period [rad/s]; NAN if no full cycle was seen */
+  double *period;             /* [s]; NAN if no full cycle */
+  double *t_end;              /* simulated time [s]; 0 where Newton from the neighbour
+                                 found the cycle */
+  size_t *cycles;             /* section crossings seen */
+  double *rel_change;         /* estimated relative distance of the last cycle to the limit
+                                 (polished: shoot_tol) */
+  double *growth_rate;        /* ln of the amplitude ratio of the last two cycles over the
+                                 period [1/s]: Re lambda for a decaying motion, ~0 on a cycle */
+  int *refined;               /* 1 if polish refined the cycle by shooting */
+  double *max_mult;           /* its largest non-trivial Floquet multiplier; NAN if not refined */
+  int *bistable;              /* 1 if both starts ran and ended differently (same on both rows) */
+  double *x_final;            /* [n_rows * n_states] final state (on the section if settled) */
+  size_t n_failed;            /* rows whose status is not SHM_OK */
+};
+
+/* Validate o against ps's model (SHM_EINVAL or SHM_ERANGE naming the field
+ * at fault), run every point, and return the result in *out (NULL on
+ * failure). Points that fail do not stop the study: see status and message.
+ * SHM_ECANCELED (no result) if a callback cancelled. */
+shm_status shm_cycles_run(const shm_params *ps, const shm_cycles_options *o,
+                          shm_cycles_result **out, shm_error *err);
+
+void shm_cycles_free(shm_cycles_result *r); /* NULL-safe */
+
+/* ---- CSV (src/output/cycles_csv.c) ------------------------------------------
+ * The columns: the swept parameters (display units), start, outcome,
+ * <section state>_amp, <output>_amp (output_amp for a model without one),
+ * omega, period (empty if no full cycle), stable (1 on a cycle, else
+ * empty), bistable, t_end, cycles, rel_change, growth_rate, refined,
+ * max_mult (empty if not refined), <state>_end for each state; '#' lines of
+ * provenance, units and the sweeps first. */
+
+/* The whole CSV of a finished result to path (NULL or "-": standard
+ * output), atomically. */
+shm_status shm_cycles_write_csv(const shm_cycles_result *r, const shm_params *ps,
+                                const shm_cycles_options *o, const char *path,
+                                shm_error *err);
+/* Streaming: the part before the rows, then the rows of one point (from
+ * on_point), on an open shm_csv. */
+void shm_cycles_csv_head(shm_csv *csv, const shm_cycles_result *r, const shm_params *ps,
+                         const shm_cycles_options *o);
+void shm_cycles_csv_point(shm_csv *csv, const shm_cycles_result *r, const shm_params *ps,
+                          size_t point);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

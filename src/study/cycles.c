@@ -1,0 +1,427 @@
+/* cycles.c: limit cycles from simulation over the points of up to two
+ * sweeps (shimmy/study_cycles.h).
+ *
+ * Each point is settled by shm_settle (shimmy/settle.h) from an offset of
+ * its equilibrium; polish refines a cycle by single shooting with the phase
+ * at the Poincare section (shimmy/orbit.h) and keeps it only if it is stable
+ * (every non-trivial Floquet multiplier inside the unit circle). Warm chains
+ * run along the first sweep from the end with the larger max Re lambda of
+ * the linearisation (shimmy/linear.h). Chains are taken in increasing order
+ * by the threads and handed to on_point in order by the calling thread: a
+ * chain's completion is published with a flush and an atomic flag, which the
+ * calling thread (OpenMP thread 0) polls between its own chains and after
+ * the parallel region. */
+#include "shimmy/study_cycles.h"
+
+#include <math.h>
+#include <omp.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "shimmy/linear.h"
+#include "shimmy/orbit.h"
+#include "study/progress.h"
+
+const char *shm_cycles_start_name(shm_cycles_starts start) {
+  return start == SHM_CYCLES_START_SMALL ? "small" : "large";
+}
+
+shm_cycles_options shm_cycles_options_default(void) {
+  shm_cycles_options o;
+  memset(&o, 0, sizeof o);
+  o.starts = SHM_CYCLES_START_BOTH;
+  shm_settle_options so;
+  shm_settle_options_default(NULL, &so);
+  o.t_max = so.t_max;
+  o.settle_tol = so.settle_tol;
+  o.n_agree = so.n_agree;
+  o.decay_tol = so.decay_tol;
+  o.section_state = -1;
+  o.amp_output = SHM_CYCLES_AUTO;
+  shm_ode_options_default(&o.ode);
+  shm_orbit_options oo;
+  shm_orbit_options_default(&oo);
+  o.shoot_tol = oo.tol;
+  o.control = shm_study_control_default();
+  return o;
+}
+
+/* The options resolved for one model: what every point uses. */
+typedef struct {
+  const shm_params *ps;
+  const shm_cycles_options *o;
+  size_t n_points;
+  shm_settle_options so;
+  shm_orbit_options shoot;
+} job;
+
+/* One point's outcome from each start, as shm_settle and polish leave it. */
+typedef struct {
+  shm_settle_result r[2];
+  shm_status st[2];
+  shm_error err[2];
+  int refined[2];
+  double max_mult[2];
+} point;
+
+static int differ(const shm_settle_result *a, const shm_settle_result *b) {
+  if (a->outcome != b->outcome)
+    return a->outcome != SHM_SETTLE_NOT_SETTLED && b->outcome != SHM_SETTLE_NOT_SETTLED;
+  if (a->outcome != SHM_SETTLE_CYCLE)
+    return 0;
+  return fabs(a->psi_amp - b->psi_amp) > 1e-3 * fmax(a->psi_amp, b->psi_amp);
+}
+
+/* Refine a settled (or nearly settled) cycle by shooting from its section
+ * point; on success the result takes the orbit's period, amplitudes and
+ * state. */
+static void polish(const shm_model *m, const double *p, const job *jb, shm_settle_result *r,
+                   int *refined, double *max_mult) {
+  *refined = 0;
+  if (r->outcome == SHM_SETTLE_DECAYED || r->period <= 0)
+    return;
+  shm_orbit orb;
+  if (shm_orbit_shoot(m, p, r->x_final, r->period, &jb->shoot, &orb, NULL) != SHM_OK ||
+      !orb.floquet.stable)
+    return;
+  r->outcome = SHM_SETTLE_CYCLE;
+  r->period = orb.T;
+  r->omega = 2 * M_PI / orb.T;
+  r->psi_amp = shm_orbit_amplitude(&orb, jb->so.section_state);
+  if (jb->so.amp_output >= 0)
+    r->alpha_amp = shm_orbit_amplitude(&orb, m->n_states + (size_t)jb->so.amp_output);
+  r->rel_change = jb->shoot.tol;
+  memcpy(r->x_final, orb.x0, m->n_states * sizeof *r->x_final);
+  *refined = 1;
+  *max_mult = orb.floquet.max_abs;
+}
+
+static void point_params(const job *jb, size_t k, double *p) {
+  size_t idx[SHM_CYCLES_MAX_SWEEPS];
+  double si[SHM_CYCLES_MAX_SWEEPS];
+  shm_sweep_grid_point(jb->o->sweep, jb->o->n_sweeps, k, idx, si);
+  shm_params_eval(jb->ps, jb->o->n_sweeps, idx, si, p);
+}
+
+/* Settle point k from each requested start; warm: from prev's final states. */
+static void run_point(const job *jb, const shm_cycles_result *res, size_t k, const point *prev,
+                      point *out) {
+  const shm_model *m = jb->ps->model;
+  double p[SHM_MAX_PARAMS];
+  point_params(jb, k, p);
+  memset(out, 0, sizeof *out);
+  for (int s = 0; s < 2; s++) {
+    if (!(jb->o->starts & (s == 0 ? SHM_CYCLES_START_SMALL : SHM_CYCLES_START_LARGE)))
+      continue;
+    /* The disturbance is an offset from this point's equilibrium. */
+    double xs[SHM_SETTLE_MAX_STATES];
+    const double *dx = s == 0 ? res->small : res->large, *x0 = xs;
+    if (shm_model_equilibrium(m, p, xs) != 0)
+      for (size_t i = 0; i < m->n_states; i++)
+        xs[i] = 0.0; /* shm_settle reports the missing equilibrium */
+    for (size_t i = 0; i < m->n_states; i++)
+      xs[i] += dx[i];
+    const int warm = prev && prev->st[s] == SHM_OK && prev->r[s].outcome == SHM_SETTLE_CYCLE;
+    if (warm)
+      x0 = prev->r[s].x_final;
+    /* warm and polish: Newton from the neighbour's cycle first; simulate
+     * only where that does not give a stable cycle. */
+    if (warm && jb->o->polish && prev->refined[s]) {
+      out->r[s] = prev->r[s];
+      out->r[s].t_end = 0.0;
+      out->r[s].cycles = 0;
+      out->r[s].growth_rate = 0.0;
+      polish(m, p, jb, &out->r[s], &out->refined[s], &out->max_mult[s]);
+      if (out->refined[s]) {
+        out->st[s] = SHM_OK;
+        continue;
+      }
+    }
+    out->st[s] = shm_settle(m, p, res->method, &jb->o->ode, &jb->so, x0, &out->r[s],
+                            &out->err[s]);
+    if (jb->o->polish && out->st[s] == SHM_OK)
+      polish(m, p, jb, &out->r[s], &out->refined[s], &out->max_mult[s]);
+  }
+}
+
+/* Copy point k's outcome into its rows (each row is written by one thread). */
+static void store_point(shm_cycles_result *res, size_t k, const point *pt) {
+  const int both = res->n_starts == 2;
+  const int bistable = both && pt->st[0] == SHM_OK && pt->st[1] == SHM_OK &&
+                       differ(&pt->r[0], &pt->r[1]);
+  for (size_t j = 0; j < res->n_starts; j++) {
+    const size_t i = k * res->n_starts + j;
+    const int s = res->start[i] == SHM_CYCLES_START_SMALL ? 0 : 1;
+    const shm_settle_result *r = &pt->r[s];
+    res->status[i] = pt->st[s];
+    if (pt->st[s] != SHM_OK) {
+      const char *msg = pt->err[s].msg[0] ? pt->err[s].msg : shm_strerror(pt->st[s]);
+      res->message[i] = malloc(strlen(msg) + 1);
+      if (res->message[i])
+        strcpy(res->message[i], msg);
+    }
+    res->outcome[i] = r->outcome;
+    res->section_amp[i] = r->psi_amp;
+    res->output_amp[i] = r->alpha_amp;
+    res->omega[i] = r->period > 0 ? r->omega : NAN;
+    res->period[i] = r->period > 0 ? r->period : NAN;
+    res->t_end[i] = r->t_end;
+    res->cycles[i] = r->cycles;
+    res->rel_change[i] = r->rel_change;
+    res->growth_rate[i] = r->growth_rate;
+    res->refined[i] = pt->refined[s];
+    res->max_mult[i] = pt->refined[s] ? pt->max_mult[s] : NAN;
+    res->bistable[i] = bistable;
+    memcpy(res->x_final + i * res->n_states, r->x_final, res->n_states * sizeof(double));
+  }
+}
+
+/* Largest real part of the eigenvalues at point k (-inf if they fail). */
+static double max_re_at(const job *jb, size_t k) {
+  double p[SHM_MAX_PARAMS], re[SHM_SETTLE_MAX_STATES], im[SHM_SETTLE_MAX_STATES];
+  point_params(jb, k, p);
+  return shm_linear_eig(jb->ps->model, p, re, im, NULL) == SHM_OK ? re[0] : -HUGE_VAL;
+}
+
+/* Chain c: a row of the first sweep when warm (walked from its more
+ * unstable end), else the single point c. */
+static void run_chain(const job *jb, shm_cycles_result *res, size_t c, size_t chain_len) {
+  const size_t k0 = c * chain_len;
+  const int down = chain_len > 1 && max_re_at(jb, k0 + chain_len - 1) > max_re_at(jb, k0);
+  point buf[2];
+  const point *prev = NULL;
+  for (size_t j = 0; j < chain_len; j++) {
+    const size_t i = down ? chain_len - 1 - j : j;
+    point *cur = &buf[j % 2];
+    run_point(jb, res, k0 + i, jb->o->warm ? prev : NULL, cur);
+    store_point(res, k0 + i, cur);
+    prev = cur;
+  }
+}
+
+static void cancel(shm_progress *pr) {
+#pragma omp atomic write
+  pr->cancelled = 1;
+}
+
+/* On the calling thread: hand the finished chains from *emitted on to
+ * on_point, in order. */
+static void emit_ready(const job *jb, const shm_cycles_result *res, shm_progress *pr,
+                       unsigned char *done, size_t n_chains, size_t chain_len, size_t *emitted) {
+  while (*emitted < n_chains) {
+    unsigned char d;
+#pragma omp atomic read
+    d = done[*emitted];
+    if (!d)
+      return;
+#pragma omp flush
+    for (size_t i = 0; i < chain_len && !shm_progress_cancelled(pr); i++)
+      if (jb->o->on_point && jb->o->on_point(jb->o->point_user, res, *emitted * chain_len + i))
+        cancel(pr);
+    (*emitted)++;
+  }
+}
+
+static shm_status check_options(const shm_params *ps, const shm_cycles_options *o, job *jb,
+                                shm_error *err) {
+  const shm_model *m = ps->model;
+  if (m->n_states > SHM_SETTLE_MAX_STATES)
+    return shm_error_set(err, SHM_EINVAL, "cycles: model '%s' has %zu states (at most %d)",
+                         m->name, m->n_states, SHM_SETTLE_MAX_STATES);
+  if (o->n_sweeps > SHM_CYCLES_MAX_SWEEPS)
+    return shm_error_set(err, SHM_EINVAL, "cycles: n_sweeps = %zu (at most %d)", o->n_sweeps,
+                         SHM_CYCLES_MAX_SWEEPS);
+  jb->n_points = 1;
+  for (size_t s = 0; s < o->n_sweeps; s++) {
+    if (o->sweep[s].param >= m->n_params || o->sweep[s].n == 0 || !o->sweep[s].value)
+      return shm_error_set(err, SHM_EINVAL,
+                           "cycles: sweep[%zu] names no parameter of model '%s' or has no "
+                           "values", s, m->name);
+    jb->n_points *= o->sweep[s].n;
+    if (jb->n_points > SHM_CYCLES_MAX_POINTS)
+      return shm_error_set(err, SHM_ERANGE, "cycles: the sweeps give more than %d points",
+                           SHM_CYCLES_MAX_POINTS);
+  }
+  if (o->n_sweeps == 2 && o->sweep[0].param == o->sweep[1].param)
+    return shm_error_set(err, SHM_EINVAL, "cycles: sweep[0] and sweep[1] name the same "
+                         "parameter '%s'", m->params[o->sweep[0].param].name);
+  if (o->starts < SHM_CYCLES_START_SMALL || o->starts > SHM_CYCLES_START_BOTH)
+    return shm_error_set(err, SHM_EINVAL, "cycles: starts = %d (expected small 1, large 2 or "
+                         "both 3)", o->starts);
+  if (!(o->t_max > 0) || !isfinite(o->t_max))
+    return shm_error_set(err, SHM_ERANGE, "cycles: t_max = %g s must be > 0", o->t_max);
+  if (!(o->settle_tol > 0 && o->settle_tol <= 0.5))
+    return shm_error_set(err, SHM_ERANGE, "cycles: settle_tol = %g must be in (0, 0.5]",
+                         o->settle_tol);
+  if (o->n_agree < 1)
+    return shm_error_set(err, SHM_ERANGE, "cycles: n_agree must be >= 1");
+  if (!(o->decay_tol > 0) || !isfinite(o->decay_tol))
+    return shm_error_set(err, SHM_ERANGE, "cycles: decay_tol = %g must be > 0", o->decay_tol);
+  if (!(o->shoot_tol > 0) || !isfinite(o->shoot_tol))
+    return shm_error_set(err, SHM_ERANGE, "cycles: shoot_tol = %g must be > 0", o->shoot_tol);
+  if (o->section_state < -1 || o->section_state >= (long)m->n_states)
+    return shm_error_set(err, SHM_EINVAL, "cycles: section_state = %ld (model '%s' has %zu "
+                         "states)", o->section_state, m->name, m->n_states);
+  if (o->amp_output != SHM_CYCLES_AUTO &&
+      (o->amp_output < -1 || o->amp_output >= (long)m->n_outputs))
+    return shm_error_set(err, SHM_EINVAL, "cycles: amp_output = %ld (model '%s' has %zu "
+                         "outputs)", o->amp_output, m->name, m->n_outputs);
+  if (o->method && shm_ode_method_needs_series(o->method) && !m->taylor)
+    return shm_error_set(err, SHM_EINVAL, "cycles: method %s: model '%s' gives no Taylor "
+                         "coefficients", shm_ode_method_name(o->method), m->name);
+  if (o->shoot_method && shm_ode_method_needs_series(o->shoot_method))
+    return shm_error_set(err, SHM_EINVAL, "cycles: shoot_method %s has no variational "
+                         "equations", shm_ode_method_name(o->shoot_method));
+  for (size_t i = 0; i < m->n_states; i++)
+    if ((o->small && !isfinite(o->small[i])) || (o->large && !isfinite(o->large[i])))
+      return shm_error_set(err, SHM_EINVAL, "cycles: small or large: state '%s' is not "
+                           "finite", m->states[i].name);
+  return SHM_OK;
+}
+
+static shm_cycles_result *result_alloc(size_t n_points, size_t n_starts, size_t n_sweeps,
+                                       size_t n_states) {
+  shm_cycles_result *r = calloc(1, sizeof *r);
+  if (!r)
+    return NULL;
+  const size_t n = n_points * n_starts;
+  r->n_points = n_points;
+  r->n_starts = n_starts;
+  r->n_rows = n;
+  r->n_sweeps = n_sweeps;
+  r->n_states = n_states;
+  r->axis = malloc((n_points * n_sweeps + 1) * sizeof *r->axis);
+  r->start = malloc(n * sizeof *r->start);
+  r->status = malloc(n * sizeof *r->status);
+  r->message = calloc(n, sizeof *r->message);
+  r->outcome = malloc(n * sizeof *r->outcome);
+  double **d[] = {&r->section_amp, &r->output_amp, &r->omega,       &r->period,
+                  &r->t_end,       &r->rel_change, &r->growth_rate, &r->max_mult};
+  int ok = r->axis && r->start && r->status && r->message && r->outcome;
+  for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
+    ok &= (*d[i] = malloc(n * sizeof(double))) != NULL;
+  r->cycles = malloc(n * sizeof *r->cycles);
+  r->refined = malloc(n * sizeof *r->refined);
+  r->bistable = malloc(n * sizeof *r->bistable);
+  r->x_final = malloc(n * n_states * sizeof *r->x_final + 1);
+  ok &= r->cycles && r->refined && r->bistable && r->x_final;
+  if (!ok) {
+    shm_cycles_free(r);
+    return NULL;
+  }
+  return r;
+}
+
+void shm_cycles_free(shm_cycles_result *r) {
+  if (!r)
+    return;
+  for (size_t i = 0; r->message && i < r->n_rows; i++)
+    free(r->message[i]);
+  void *arrays[] = {r->axis,       r->start,      r->status,      r->message,
+                    r->outcome,    r->section_amp, r->output_amp, r->omega,
+                    r->period,     r->t_end,      r->cycles,      r->rel_change,
+                    r->growth_rate, r->refined,   r->max_mult,    r->bistable,
+                    r->x_final};
+  for (size_t i = 0; i < sizeof arrays / sizeof arrays[0]; i++)
+    free(arrays[i]);
+  free(r);
+}
+
+/* The run's settings with every default resolved into res and jb. */
+static void resolve(const shm_model *m, const shm_cycles_options *o, job *jb,
+                    shm_cycles_result *res) {
+  shm_settle_options_default(m, &jb->so);
+  if (o->section_state >= 0)
+    jb->so.section_state = (size_t)o->section_state;
+  if (o->amp_output != SHM_CYCLES_AUTO)
+    jb->so.amp_output = o->amp_output;
+  jb->so.t_max = o->t_max;
+  jb->so.settle_tol = o->settle_tol;
+  jb->so.n_agree = o->n_agree;
+  jb->so.decay_tol = o->decay_tol;
+  res->section_state = jb->so.section_state;
+  res->amp_output = jb->so.amp_output;
+  res->method = o->method ? o->method : shm_ode_method_find(m->taylor ? "taylor" : "dopri5");
+  res->shoot_method = o->shoot_method ? o->shoot_method
+                      : shm_ode_method_needs_series(res->method) ? shm_ode_method_find("dopri5")
+                                                                 : res->method;
+  for (size_t i = 0; i < m->n_states; i++) {
+    res->small[i] = o->small ? o->small[i] : (i == res->section_state ? 0.01 : 0.0);
+    res->large[i] = o->large ? o->large[i] : (i == res->section_state ? 1.0 : 0.0);
+  }
+  shm_orbit_options_default(&jb->shoot);
+  jb->shoot.method = res->shoot_method;
+  jb->shoot.ode = o->ode;
+  jb->shoot.phase = SHM_PHASE_SECTION;
+  jb->shoot.phase_state = jb->so.section_state;
+  jb->shoot.tol = o->shoot_tol;
+  for (size_t s = 0; s < o->n_sweeps; s++)
+    res->sweep_param[s] = o->sweep[s].param;
+  for (size_t k = 0; k < res->n_points; k++) {
+    size_t idx[SHM_CYCLES_MAX_SWEEPS];
+    shm_sweep_grid_point(o->sweep, o->n_sweeps, k, idx, res->axis + k * o->n_sweeps);
+  }
+  for (size_t i = 0; i < res->n_rows; i++)
+    res->start[i] = res->n_starts == 2 ? (i % 2 ? SHM_CYCLES_START_LARGE : SHM_CYCLES_START_SMALL)
+                                       : (shm_cycles_starts)o->starts;
+}
+
+shm_status shm_cycles_run(const shm_params *ps, const shm_cycles_options *o,
+                          shm_cycles_result **out, shm_error *err) {
+  shm_error_clear(err);
+  if (!out)
+    return shm_error_set(err, SHM_EINVAL, "cycles: out is NULL");
+  *out = NULL;
+  if (!ps || !ps->model || !o)
+    return shm_error_set(err, SHM_EINVAL, "cycles: parameters and options are required");
+  job jb;
+  memset(&jb, 0, sizeof jb);
+  jb.ps = ps;
+  jb.o = o;
+  shm_status st = check_options(ps, o, &jb, err);
+  if (st != SHM_OK)
+    return st;
+  const shm_model *m = ps->model;
+  const size_t n_starts = o->starts == SHM_CYCLES_START_BOTH ? 2 : 1;
+  shm_cycles_result *res = result_alloc(jb.n_points, n_starts, o->n_sweeps, m->n_states);
+  const size_t chain_len = o->warm && o->n_sweeps > 0 ? o->sweep[0].n : 1;
+  const size_t n_chains = jb.n_points / chain_len;
+  unsigned char *done = calloc(n_chains, 1);
+  if (!res || !done) {
+    shm_cycles_free(res);
+    free(done);
+    return shm_error_set(err, SHM_ENOMEM, "cycles: out of memory for %zu points", jb.n_points);
+  }
+  resolve(m, o, &jb, res);
+
+  shm_progress pr;
+  shm_progress_begin(&pr, &o->control, jb.n_points);
+  size_t next = 0, emitted = 0;
+#pragma omp parallel num_threads(shm_progress_threads(&pr))
+  for (;;) {
+    size_t c;
+#pragma omp atomic capture
+    c = next++;
+    if (c >= n_chains)
+      break;
+    if (!shm_progress_cancelled(&pr)) {
+      run_chain(&jb, res, c, chain_len);
+#pragma omp flush
+#pragma omp atomic write
+      done[c] = 1;
+      shm_progress_step(&pr, chain_len);
+    }
+    if (omp_get_thread_num() == 0)
+      emit_ready(&jb, res, &pr, done, n_chains, chain_len, &emitted);
+  }
+  emit_ready(&jb, res, &pr, done, n_chains, chain_len, &emitted);
+  free(done);
+  if ((st = shm_progress_end(&pr, err)) != SHM_OK) {
+    shm_cycles_free(res);
+    return st;
+  }
+  for (size_t i = 0; i < res->n_rows; i++)
+    res->n_failed += res->status[i] != SHM_OK;
+  *out = res;
+  return SHM_OK;
+}
