@@ -3,8 +3,10 @@
 #ifndef SHIMMY_SIMULATE_H
 #define SHIMMY_SIMULATE_H
 
+#include "shimmy/csv.h"
 #include "shimmy/model.h"
 #include "shimmy/ode.h"
+#include "shimmy/params.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -33,6 +35,49 @@ typedef int (*shm_sample_fn)(double t, const double *x, const double *y, void *u
 shm_status shm_simulate(const shm_model *model, const double *p, const shm_ode_method *method,
                         const shm_ode_options *opt, const double *x0, double t_end, double dt,
                         shm_sample_fn sample, void *user, shm_ode_stats *stats, shm_error *err);
+
+/* ---- A stored time history (src/simulate/history.c) ---------------------- */
+
+typedef struct {
+  size_t n_states, n_outputs;
+  size_t n;      /* samples: t = 0, dt, 2 dt, ... and t_end */
+  size_t width;  /* 1 + n_states + n_outputs */
+  double *rows;  /* [n * width]: per sample t [s], the states, the outputs (SI) */
+  shm_ode_stats stats; /* the integrator's counters */
+} shm_history;
+
+/* shm_simulate with every sample kept, into *out (owned by the caller,
+ * shm_history_free; NULL on failure, with the reason in err). */
+shm_status shm_simulate_history(const shm_model *model, const double *p,
+                                const shm_ode_method *method, const shm_ode_options *opt,
+                                const double *x0, double t_end, double dt, shm_history **out,
+                                shm_error *err);
+void shm_history_free(shm_history *h); /* NULL-safe */
+
+/* ---- CSV of a time history (src/output/simulate_csv.c) ---------------------
+ * Provenance ('#' lines with `settings`), a units line, the header t, the
+ * states, the outputs, then a row per sample. Written atomically (path NULL
+ * or "-": standard output). */
+
+/* The settings of the provenance: "method=M rtol=R atol=A t_end=T dt=D
+ * init=NAME=V,..." (method NULL: the default integrator). */
+void shm_simulation_settings(char *buf, size_t len, const shm_model *model,
+                             const shm_ode_method *method, const shm_ode_options *opt,
+                             const double *x0, double t_end, double dt);
+
+/* The whole CSV of a stored history. */
+shm_status shm_simulation_write_csv(const shm_history *h, const shm_params *ps,
+                                    const char *settings, const char *path, shm_error *err);
+
+/* Streaming, without storing the samples: open (the head is written), pass
+ * shm_simulation_csv_sample as shm_simulate's sample function with the
+ * writer as its user pointer, then close (commit) or abort (nothing left). */
+typedef struct shm_simulation_csv shm_simulation_csv;
+shm_simulation_csv *shm_simulation_csv_open(const char *path, const shm_params *ps,
+                                            const char *settings, shm_error *err);
+int shm_simulation_csv_sample(double t, const double *x, const double *y, void *writer);
+shm_status shm_simulation_csv_close(shm_simulation_csv *w, shm_error *err);
+void shm_simulation_csv_abort(shm_simulation_csv *w); /* NULL-safe */
 
 #ifdef __cplusplus
 }

@@ -1,4 +1,6 @@
-/* cmd_simulate.c: `shimmy simulate`, a time history of the nonlinear model. */
+/* cmd_simulate.c: `shimmy simulate`, a time history of the nonlinear model:
+ * the start state from the options, shm_simulate (streamed to the CSV) or
+ * shm_simulate_history (kept for the figure), shimmy/simulate.h's writer. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -6,40 +8,6 @@
 
 #include "cli.h"
 #include "plots.h"
-
-typedef struct {
-  size_t nx, ny;
-  size_t n, cap;
-  double *rows; /* [cap * (1 + nx + ny)]: t, states, outputs */
-  shm_csv *csv; /* if set, samples go straight to it instead of rows */
-} history;
-
-static int keep_sample(double t, const double *x, const double *y, void *user) {
-  history *h = user;
-  if (h->csv) {
-    shm_csv_num(h->csv, t);
-    shm_csv_nums(h->csv, x, h->nx);
-    shm_csv_nums(h->csv, y, h->ny);
-    shm_csv_end_row(h->csv);
-    h->n++;
-    return 0;
-  }
-  const size_t w = 1 + h->nx + h->ny;
-  if (h->n == h->cap) {
-    const size_t cap = h->cap ? 2 * h->cap : 1024;
-    double *r = realloc(h->rows, cap * w * sizeof *r);
-    if (!r)
-      return 1;
-    h->rows = r;
-    h->cap = cap;
-  }
-  double *row = h->rows + h->n * w;
-  row[0] = t;
-  memcpy(row + 1, x, h->nx * sizeof *x);
-  memcpy(row + 1 + h->nx, y, h->ny * sizeof *y);
-  h->n++;
-  return 0;
-}
 
 /* The start: the model's scenario (--start initial, the default: the origin
  * for models without one) or its equilibrium (--start equilibrium), then
@@ -109,41 +77,6 @@ static int parse_plot_vars(const shm_model *m, const cli_args *args, size_t *col
   return CLI_OK;
 }
 
-/* The CSV up to its header row: provenance, units, column names. */
-static void write_csv_head(shm_csv *csv, const shm_params *ps, const char *settings) {
-  const shm_model *m = ps->model;
-  shm_csv_provenance(csv, "simulate", ps, settings);
-  char units[512] = "units: t s";
-  for (size_t i = 0; i < m->n_states; i++)
-    snprintf(units + strlen(units), sizeof units - strlen(units), ", %s %s", m->states[i].name,
-             m->states[i].unit);
-  for (size_t i = 0; i < m->n_outputs; i++)
-    snprintf(units + strlen(units), sizeof units - strlen(units), ", %s %s", m->outputs[i].name,
-             m->outputs[i].unit);
-  shm_csv_comment(csv, "%s", units);
-  shm_csv_str(csv, "t");
-  for (size_t i = 0; i < m->n_states; i++)
-    shm_csv_str(csv, m->states[i].name);
-  for (size_t i = 0; i < m->n_outputs; i++)
-    shm_csv_str(csv, m->outputs[i].name);
-  shm_csv_end_row(csv);
-}
-
-static int write_csv(const cli_common *common, const shm_params *ps, const char *settings,
-                     const history *h) {
-  shm_error err;
-  shm_csv *csv = shm_csv_open(common->out, &err);
-  if (!csv)
-    return cli_report(&err);
-  write_csv_head(csv, ps, settings);
-  const size_t w = 1 + h->nx + h->ny;
-  for (size_t r = 0; r < h->n; r++) {
-    shm_csv_nums(csv, h->rows + r * w, w);
-    shm_csv_end_row(csv);
-  }
-  return shm_csv_close(csv, &err) == SHM_OK ? CLI_OK : cli_report(&err);
-}
-
 static int run_simulate(const cli_common *common, const cli_args *args) {
   shm_params *ps;
   int rc = cli_load_params(common, &ps);
@@ -153,7 +86,7 @@ static int run_simulate(const cli_common *common, const cli_args *args) {
   double x0[64], t_end, dt;
   const shm_ode_method *method;
   shm_ode_options opt;
-  char settings[256];
+  char ode_text[256], settings[2048];
   size_t plot_col[MAX_PLOT_VARS], n_plot_vars = 0;
   rc = parse_init(m, ps->value, args, x0);
   if (rc == CLI_OK)
@@ -167,7 +100,7 @@ static int run_simulate(const cli_common *common, const cli_args *args) {
   if (rc == CLI_OK && t_end / dt > 5e7)
     rc = cli_error(CLI_USAGE, "--t-end %g --dt %g: more than 5e7 output samples", t_end, dt);
   if (rc == CLI_OK)
-    rc = cli_ode_settings(args, m, NULL, &method, &opt, settings, sizeof settings);
+    rc = cli_ode_settings(args, m, NULL, &method, &opt, ode_text, sizeof ode_text);
   long max_steps = 0;
   if (rc == CLI_OK)
     rc = cli_get_long(args, "max-steps", opt.max_steps, 1, 1000000000L, &max_steps);
@@ -176,14 +109,7 @@ static int run_simulate(const cli_common *common, const cli_args *args) {
     shm_params_destroy(ps);
     return rc;
   }
-  char init_text[512] = "";
-  for (size_t i = 0; i < m->n_states; i++)
-    snprintf(init_text + strlen(init_text), sizeof init_text - strlen(init_text), "%s%s=%.17g",
-             i ? "," : "", m->states[i].name, x0[i]);
-  snprintf(settings + strlen(settings), sizeof settings - strlen(settings),
-           " t_end=%g dt=%g init=%s", t_end, dt, init_text);
-
-  history h = {m->n_states, m->n_outputs, 0, 0, NULL, NULL};
+  shm_simulation_settings(settings, sizeof settings, m, method, &opt, x0, t_end, dt);
   shm_error err;
   shm_error_clear(&err);
   /* Into a file and without a figure, rows are written as they come: the
@@ -191,30 +117,33 @@ static int run_simulate(const cli_common *common, const cli_args *args) {
    * costly here as formatting them; a failure still leaves no file, as the
    * temporary one is discarded). Standard output gets nothing on a failure,
    * and a figure needs the samples, so they are kept for those. */
-  const int stream = !common->plot && common->out && strcmp(common->out, "-") != 0;
-  if (stream) {
-    h.csv = shm_csv_open(common->out, &err);
-    if (!h.csv) {
+  if (!common->plot && common->out && strcmp(common->out, "-") != 0) {
+    shm_simulation_csv *w = shm_simulation_csv_open(common->out, ps, settings, &err);
+    if (!w) {
       shm_params_destroy(ps);
       return cli_report(&err);
     }
-    write_csv_head(h.csv, ps, settings);
+    const shm_status st = shm_simulate(m, ps->value, method, &opt, x0, t_end, dt,
+                                       shm_simulation_csv_sample, w, NULL, &err);
+    if (st != SHM_OK) {
+      rc = cli_error(CLI_FAIL, "%s", err.msg[0] ? err.msg : shm_strerror(st));
+      shm_simulation_csv_abort(w);
+    } else {
+      rc = shm_simulation_csv_close(w, &err) == SHM_OK ? CLI_OK : cli_report(&err);
+    }
+    shm_params_destroy(ps);
+    return rc;
   }
-  shm_ode_stats stats;
-  const shm_status st =
-      shm_simulate(m, ps->value, method, &opt, x0, t_end, dt, keep_sample, &h, &stats, &err);
+  shm_history *h = NULL;
+  const shm_status st = shm_simulate_history(m, ps->value, method, &opt, x0, t_end, dt, &h, &err);
   if (st != SHM_OK)
     rc = cli_error(CLI_FAIL, "%s", err.msg[0] ? err.msg : shm_strerror(st));
   if (rc == CLI_OK && common->plot)
-    rc = n_plot_vars ? plot_simulation_vars(common->plot, m, h.n, h.rows, n_plot_vars, plot_col)
-                     : plot_simulation(common->plot, m, h.n, h.rows);
-  if (stream && rc != CLI_OK)
-    shm_csv_abort(h.csv);
-  else if (stream)
-    rc = shm_csv_close(h.csv, &err) == SHM_OK ? CLI_OK : cli_report(&err);
-  else if (rc == CLI_OK)
-    rc = write_csv(common, ps, settings, &h);
-  free(h.rows);
+    rc = n_plot_vars ? plot_simulation_vars(common->plot, m, h->n, h->rows, n_plot_vars, plot_col)
+                     : plot_simulation(common->plot, m, h->n, h->rows);
+  if (rc == CLI_OK && shm_simulation_write_csv(h, ps, settings, common->out, &err) != SHM_OK)
+    rc = cli_report(&err);
+  shm_history_free(h);
   shm_params_destroy(ps);
   return rc;
 }

@@ -162,7 +162,7 @@ int plot_eig(const char *path, const shm_model *m, size_t n_sweeps, const shm_sw
 
 int plot_simulation(const char *path, const shm_model *m, size_t n, const double *rows) {
   const size_t ns = m->n_states, w = 1 + ns + m->n_outputs;
-  const long ia = shm_model_output_index(m, "alpha");
+  const long ia = shm_model_role(m, SHM_ROLE_SLIP_ANGLE);
   const size_t panels = ns + (ia >= 0 ? 1 : 0) + 1;
   const size_t cols = 2, nrows = (panels + 1) / 2;
   shm_plot *fig = open_fig(path, nrows, cols);
