@@ -14,6 +14,9 @@ static const shm_var_info hopf_outputs[] = {{"alpha", "rad", "atan(y)"}};
 static const shm_param_info hopf_params[] = {
     {"mu", "mu", "1/s", 1, 2.385, -HUGE_VAL, HUGE_VAL, 0, ""},
     {"w", "w", "rad/s", 1, 7.3, -HUGE_VAL, HUGE_VAL, 0, ""}};
+/* the roles that settle's defaults look for: the section state, the output */
+static const shm_role_binding hopf_roles[] = {{SHM_ROLE_TORSION_ANGLE, "x", 1},
+                                              {SHM_ROLE_SLIP_ANGLE, "alpha", 1}};
 static int hopf_rhs(double t, const double *x, double *f, const double *p, unsigned mode) {
   (void)t;
   (void)mode;
@@ -37,7 +40,9 @@ static const shm_model hopf = {.name = "test-hopf",
                                .n_outputs = 1,
                                .outputs = hopf_outputs,
                                .rhs = hopf_rhs,
-                               .output = hopf_out};
+                               .output = hopf_out,
+                               .n_roles = 2,
+                               .roles = hopf_roles};
 
 static void test_hopf(void) {
   shm_settle_options so;
