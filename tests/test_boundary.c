@@ -62,7 +62,7 @@ static const shm_model tp_model = {
 /* ---- helpers ------------------------------------------------------------ */
 
 static shm_params *som_params(void) {
-  shm_params *ps = shm_params_create(M);
+  shm_params *ps = shm_params_create(M, NULL);
   shm_params_finish(ps, NULL);
   return ps;
 }
@@ -338,7 +338,7 @@ static void test_grid_sign_change(void) {
 /* ---- the test model: closed curves and several branches ----------------- */
 
 static void test_closed_curves(void) {
-  shm_params *ps = shm_params_create(&tp_model);
+  shm_params *ps = shm_params_create(&tp_model, NULL);
   shm_params_finish(ps, NULL);
   for (int f = 0; f < 2; f++) {
     const double s = f ? 0.3 : 0.0;
@@ -422,7 +422,7 @@ static double k_crit(const shm_params *ps, double V, size_t fam, double fv) {
       k = c[i].value;
       break;
     }
-  free(c);
+  shm_free(c);
   /* Independent: the closed form. */
   double p[SHM_MAX_PARAMS];
   som_eval(ps, V, fam, fv, (size_t)-1, 0, p);
@@ -448,7 +448,7 @@ static void test_paper_statements(void) {
   printf("k = 0: critical speed %.6f m/s (omega %.4f rad/s)\n", n ? c[0].value : NAN,
          n ? c[0].omega : NAN);
   CHECK(n && c[0].value > 14 && c[0].value < 17);
-  free(c);
+  shm_free(c);
   shm_params_destroy(ps);
   ps = som_params();
   /* Small sigma: more unstable at low speed, more stable at high speed. */
@@ -527,7 +527,7 @@ static void test_critical(void) {
     CHECK_CLOSE(Vcurve, Vc, 1e-4, 0);
     shm_boundary_result_free(&res);
   }
-  free(c);
+  shm_free(c);
 
   /* Along e at V = 50, c = -50000: the real crossing at (cMa Fz + c)/(cFa Fz)
    * and the two complex ones of the e quadratic. */
@@ -552,7 +552,7 @@ static void test_critical(void) {
       CHECK_CLOSE(ce[2].value, r[1].value, 1e-10, 0);
       CHECK_CLOSE(ce[1].omega, r[0].omega, 1e-10, 0);
     }
-    free(ce);
+    shm_free(ce);
   }
 
   /* Damping needed to be stable up to V_max, against the closed form's
@@ -596,7 +596,7 @@ static void test_critical(void) {
       som_eval(ps, iv[0].hi.p, SHM_SOM_SIGMA, sig[s], SHM_SOM_K, ks + 1e-6 * fabs(ks), p);
       CHECK(max_re_at(p) > 0);
     }
-    free(iv);
+    shm_free(iv);
   }
   shm_params_destroy(ps);
 }

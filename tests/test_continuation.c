@@ -42,7 +42,7 @@ static size_t find_type(const shm_branch *br, shm_point_type t, size_t from) {
 }
 
 static void test_normal_form(void) {
-  shm_params *ps = shm_params_create(&test_hopf);
+  shm_params *ps = shm_params_create(&test_hopf, NULL);
   shm_error err;
   shm_params_finish(ps, &err);
   shm_cont_options opt;
@@ -149,7 +149,7 @@ static const shm_model test_bautin = {.name = "test-bautin",
 /* The one-parameter branch folds at mu = -a^2/4 (LP detected and located);
  * the LP curve in (mu, a) is mu = -a^2/4, r^2 = a/2. */
 static void test_bautin_fold(void) {
-  shm_params *ps = shm_params_create(&test_bautin);
+  shm_params *ps = shm_params_create(&test_bautin, NULL);
   shm_error err;
   shm_params_finish(ps, &err);
   const double a = 1.3, om = 2.385, T = 2 * M_PI / om;
@@ -260,7 +260,7 @@ static void settle(const double *p, double t_end, double *psi_amp, double *omega
 
 static void test_somieski(void) {
   const shm_model *m = &shm_model_somieski;
-  shm_params *ps = shm_params_create(m);
+  shm_params *ps = shm_params_create(m, NULL);
   shm_error err;
   shm_params_set(ps, "k", -10, "test", &err);
   shm_params_finish(ps, &err);
@@ -372,7 +372,7 @@ static void settle(const double *p, double t_end, double *psi_amp, double *omega
   shm_ode_options_default(&o);
   o.rtol = 1e-11;
   o.atol = 1e-13;
-  shm_ode *ode = shm_ode_create(NULL, &sys, &o);
+  shm_ode *ode = shm_ode_create(NULL, &sys, &o, NULL);
   shm_ode_set_events(ode, 1, psi_events, NULL, NULL);
   double x[3] = {0.01, 0, 0}, t_max[2] = {0, 0}, psi_max = 0, psi_min = 0;
   shm_ode_init(ode, 0, x, t_end);
@@ -406,7 +406,7 @@ static double max_re_at(const shm_params *ps, double V, double k) {
  * boundary turns in V: at k near -49.8 two critical speeds merge). */
 static void test_hopf_curve(void) {
   const shm_model *m = &shm_model_somieski;
-  shm_params *ps = shm_params_create(m);
+  shm_params *ps = shm_params_create(m, NULL);
   shm_error err;
   shm_params_set(ps, "k", -10, "test", &err);
   shm_params_finish(ps, &err);

@@ -103,7 +103,7 @@ static void test_closed_forms(void) {
 
 /* The model's nonlinearities: closed forms against their projections. */
 static void test_model_df(void) {
-  shm_params *ps = shm_params_create(M);
+  shm_params *ps = shm_params_create(M, NULL);
   shm_params_finish(ps, NULL);
   /* Mz, Fy of alpha; the dry friction Mf of psi_dot (zero at the default Md = 0,
    * tests/test_friction.c) */
@@ -177,7 +177,7 @@ static void test_poly(void) {
    * with alpha_g = 2 delta. A quadratic fit over small amplitudes must find
    * pi^2/16; the paper's 0.625 is that value rounded up, within 4 % of the
    * fit over the amplitudes of interest [0, 0.2] rad. */
-  shm_params *ps = shm_params_create(M);
+  shm_params *ps = shm_params_create(M, NULL);
   shm_params_finish(ps, NULL);
   const double d = ps->value[SHM_SOM_DELTA];
   combined_ctx cc = {ps->value, 0.1};
@@ -271,7 +271,7 @@ static double alpha40_printed(double V, double k) {
 }
 
 static void test_hb_reference(void) {
-  shm_params *ps = shm_params_create(M);
+  shm_params *ps = shm_params_create(M, NULL);
   shm_params_finish(ps, NULL);
   double p[SHM_MAX_PARAMS];
   shm_hb_options o;
@@ -319,7 +319,7 @@ static void test_hb_reference(void) {
 
 /* General route against the single loop, (39) and (40), over a grid. */
 static void test_hb_routes(void) {
-  shm_params *ps = shm_params_create(M);
+  shm_params *ps = shm_params_create(M, NULL);
   shm_params_finish(ps, NULL);
   make_paper_poly(ps->value);
   double p[SHM_MAX_PARAMS];
@@ -374,7 +374,7 @@ static void test_hb_routes(void) {
 
 /* The paper's statements (MODEL.md s. 4). */
 static void test_paper_statements(void) {
-  shm_params *ps = shm_params_create(M);
+  shm_params *ps = shm_params_create(M, NULL);
   shm_params_finish(ps, NULL);
   make_paper_poly(ps->value);
   double p[SHM_MAX_PARAMS];
@@ -552,7 +552,7 @@ static void test_toy(void) {
  * paper's polynomial within 6 %; frequencies within 0.1 %. Where no cycle is
  * predicted (k = -40, V = 50: linearly stable) the simulation decays. */
 static void test_against_simulation(void) {
-  shm_params *ps = shm_params_create(M);
+  shm_params *ps = shm_params_create(M, NULL);
   shm_params_finish(ps, NULL);
   make_paper_poly(ps->value);
   double p[SHM_MAX_PARAMS];

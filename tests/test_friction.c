@@ -34,7 +34,7 @@
 static const shm_model *M = &shm_model_somieski;
 
 static shm_params *params_with(const char *const *set, size_t n) {
-  shm_params *ps = shm_params_create(M);
+  shm_params *ps = shm_params_create(M, NULL);
   for (size_t i = 0; i < n; i++)
     CHECK_STATUS(shm_params_assign(ps, set[i], "test", NULL), SHM_OK);
   CHECK_STATUS(shm_params_finish(ps, NULL), SHM_OK);
@@ -231,7 +231,7 @@ static void test_monodromy(void) {
   const char *set[] = {"Md=10"};
   shm_params *ps = params_with(set, 1);
   const shm_ode_options o = tight();
-  shm_flow *fl = shm_flow_create(M, NULL, &o);
+  shm_flow *fl = shm_flow_create(M, NULL, &o, NULL);
   const double x0[3] = {9.5e-4, 0.31, -5.5e-5}, T = 0.0192;
   double xT[3], Mv[9];
   shm_flow_want w = {0};
@@ -402,7 +402,7 @@ static void test_eig(void) {
 
 /* ---- 7. bad input -------------------------------------------------------- */
 static void test_bad(void) {
-  shm_params *ps = shm_params_create(M);
+  shm_params *ps = shm_params_create(M, NULL);
   shm_error err;
   CHECK_STATUS(shm_params_set(ps, "Md", -1.0, "test", &err), SHM_ERANGE);
   CHECK_CONTAINS(err.msg, "Md must be >= 0");

@@ -11,7 +11,7 @@
 
 /* Defaults (demo 5d.f) with V = 62.5 m/s and side-force scale s = 0.8. */
 static shm_params *make_params(void) {
-  shm_params *ps = shm_params_create(shm_model_find("gear5d"));
+  shm_params *ps = shm_params_create(shm_model_find("gear5d"), NULL);
   CHECK_STATUS(shm_params_set(ps, "V", 62.5, "test", NULL), SHM_OK);
   CHECK_STATUS(shm_params_set(ps, "Fy_s", 0.8, "test", NULL), SHM_OK);
   CHECK_STATUS(shm_params_finish(ps, NULL), SHM_OK);
@@ -72,7 +72,7 @@ static void test_jacobian(const shm_model *m, const double *p) {
  *   not enter the linearisation at the origin. kappa is set explicitly so
  *   that it is not derived from a, cFa and Fz. */
 static shm_params *somieski_of(const double *p) {
-  shm_params *ps = shm_params_create(shm_model_find("somieski"));
+  shm_params *ps = shm_params_create(shm_model_find("somieski"), NULL);
   const struct {
     const char *name;
     double value;

@@ -23,7 +23,7 @@ static const shm_model *M = &shm_model_landing;
 
 /* A finished parameter set with NAME=VALUE overrides (display units). */
 static shm_params *make(const char *const *set) {
-  shm_params *ps = shm_params_create(M);
+  shm_params *ps = shm_params_create(M, NULL);
   shm_error err;
   for (size_t i = 0; set && set[i]; i++)
     if (shm_params_assign(ps, set[i], "test", &err) != SHM_OK) {
@@ -257,7 +257,7 @@ static void test_lift_off(void) {
   shm_ode_options_default(&oo);
   oo.rtol = 1e-10;
   oo.atol = 1e-12;
-  shm_ode *ode = shm_ode_create(NULL, &sys, &oo);
+  shm_ode *ode = shm_ode_create(NULL, &sys, &oo, NULL);
   const int dir[1] = {-1};
   CHECK_STATUS(shm_ode_set_events(ode, 1, lift_g, dir, NULL), SHM_OK);
   CHECK_STATUS(shm_ode_init(ode, 0.0, x, 1.0), SHM_OK);
@@ -287,7 +287,7 @@ static void test_lift_off(void) {
 static void test_reduces_to_somieski(void) {
   const char *const set[] = {"vertical=0", "bending=0", "mu=0", NULL};
   shm_params *ps = make(set);
-  shm_params *ss = shm_params_create(&shm_model_somieski);
+  shm_params *ss = shm_params_create(&shm_model_somieski, NULL);
   shm_error err;
   CHECK_STATUS(shm_params_set(ss, "Fz", 917.74 * 9.80665, "test", &err), SHM_OK);
   CHECK_STATUS(shm_params_finish(ss, &err), SHM_OK);
@@ -393,7 +393,7 @@ static void test_df_vs_simulation(void) {
 
 /* ---- Physical checks. */
 static void test_bad_input(void) {
-  shm_params *ps = shm_params_create(M);
+  shm_params *ps = shm_params_create(M, NULL);
   shm_error err;
   CHECK_STATUS(shm_params_set(ps, "m_b", -1, "test", &err), SHM_ERANGE);
   CHECK_CONTAINS(err.msg, "m_b");
@@ -402,12 +402,12 @@ static void test_bad_input(void) {
   CHECK_STATUS(shm_params_finish(ps, &err), SHM_ERANGE);
   CHECK_CONTAINS(err.msg, "strut fully compressed at rest");
   shm_params_destroy(ps);
-  ps = shm_params_create(M);
+  ps = shm_params_create(M, NULL);
   CHECK_STATUS(shm_params_set(ps, "V0", 3e-4, "test", &err), SHM_OK);
   CHECK_STATUS(shm_params_finish(ps, &err), SHM_ERANGE);
   CHECK_CONTAINS(err.msg, "V0");
   shm_params_destroy(ps);
-  ps = shm_params_create(M);
+  ps = shm_params_create(M, NULL);
   CHECK_STATUS(shm_params_set(ps, "kt", 1e4, "test", &err), SHM_OK);
   CHECK_STATUS(shm_params_finish(ps, &err), SHM_ERANGE);
   CHECK_CONTAINS(err.msg, "tyres flat at rest");

@@ -140,7 +140,7 @@ static void test_dense(void) {
 }
 
 static void test_paper_statements(void) {
-  shm_params *ps = shm_params_create(M);
+  shm_params *ps = shm_params_create(M, NULL);
   shm_params_finish(ps, NULL);
 
   /* k = -10 (Table 1): stable at low speed, unstable from a speed between 16

@@ -8,7 +8,7 @@
 
 /* Parameters: Table 1 with V = 62.5 m/s, e = 0.16 m, k = -10 (kappa derived = -270). */
 static shm_params *make_params(void) {
-  shm_params *ps = shm_params_create(shm_model_find("somieski"));
+  shm_params *ps = shm_params_create(shm_model_find("somieski"), NULL);
   shm_params_set(ps, "V", 62.5, "test", NULL);
   shm_params_set(ps, "e", 0.16, "test", NULL);
   shm_params_set(ps, "k", -10, "test", NULL);

@@ -86,7 +86,7 @@ static shm_ode *make(const shm_ode_method *m, const shm_system *sys, double rtol
   shm_ode_options_default(&opt);
   opt.rtol = rtol;
   opt.atol = rtol * 1e-2;
-  return shm_ode_create(m, sys, &opt);
+  return shm_ode_create(m, sys, &opt, NULL);
 }
 
 /* x' = -lambda x and the oscillator against exp / sin, cos at three tolerances. */
@@ -133,7 +133,7 @@ static void test_first_step(const shm_ode_method *m) {
   opt.atol = 1e-6;
   opt.h_init = 1e-4;
   opt.max_steps = 1;
-  shm_ode *o = shm_ode_create(m, &dec, &opt);
+  shm_ode *o = shm_ode_create(m, &dec, &opt, NULL);
   CHECK(o != NULL, "create");
   if (!o)
     return;
@@ -203,7 +203,7 @@ static void test_order_on(const char *name, int decay, int series_order, int n0,
     opt.rtol = opt.atol = 1e3;
     opt.h_init = opt.h_max = T / n;
     opt.order = series_order;
-    shm_ode *o = shm_ode_create(m, decay ? &dec : &osc, &opt);
+    shm_ode *o = shm_ode_create(m, decay ? &dec : &osc, &opt, NULL);
     double x[2];
     derr[k] = 0;
     shm_ode_init(o, 0.0, x0, T);
@@ -580,7 +580,7 @@ static void test_errors(const shm_ode_method *m) {
   shm_ode_options_default(&opt);
   opt.max_steps = 5;
   shm_system dec = {1, decay_rhs, NULL, 0, NULL, NULL, NULL, decay_taylor, 0};
-  shm_ode *o = shm_ode_create(m, &dec, &opt);
+  shm_ode *o = shm_ode_create(m, &dec, &opt, NULL);
   shm_ode_init(o, 0.0, &x0, HUGE_VAL);
   shm_status st = shm_ode_advance(o, 100.0, &x, NULL);
   CHECK(st == SHM_EMAXSTEPS && strstr(shm_ode_last_error(o), "t = "),
@@ -687,9 +687,23 @@ static void test_taylor_grazing(void) {
 static void test_taylor_needs_series(void) {
   shm_system dec = {1, decay_rhs, NULL, 0, NULL, NULL, NULL, NULL, 0};
   mname = "taylor";
-  shm_ode *o = shm_ode_create(shm_ode_method_find("taylor"), &dec, NULL);
+  shm_error err;
+  shm_ode *o = shm_ode_create(shm_ode_method_find("taylor"), &dec, NULL, &err);
   CHECK(o == NULL, "taylor created for a system without Taylor coefficients");
+  CHECK(err.status == SHM_EINVAL && strstr(err.msg, "taylor") && strstr(err.msg, "Taylor"),
+        "taylor without series: status %d, message '%s'", err.status, err.msg);
   shm_ode_destroy(o);
+
+  /* The other reasons a creation fails, each with its message. */
+  shm_system no_rhs = {1, NULL, NULL, 0, NULL, NULL, NULL, NULL, 0};
+  o = shm_ode_create(NULL, &no_rhs, NULL, &err);
+  CHECK(o == NULL && err.status == SHM_EINVAL && strstr(err.msg, "right-hand side"),
+        "no rhs: status %d, message '%s'", err.status, err.msg);
+  shm_system no_switching = {1, decay_rhs, NULL, 2, NULL, NULL, NULL, NULL, 0};
+  o = shm_ode_create(NULL, &no_switching, NULL, &err);
+  CHECK(o == NULL && err.status == SHM_EINVAL && strstr(err.msg, "2 switching surfaces"),
+        "switching surfaces without a function: status %d, message '%s'", err.status, err.msg);
+  CHECK(shm_ode_create(NULL, NULL, NULL, NULL) == NULL, "NULL system without an error report");
 }
 
 int main(void) {

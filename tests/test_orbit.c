@@ -147,13 +147,26 @@ static void test_van_der_pol(void) {
 
 /* Monodromy against central differences of the flow map (no variational
  * equations), for somieski on a large cycle that crosses every kink. */
+/* A flow the workspace cannot hold fails with the model's name and its sizes. */
+static void test_flow_errors(void) {
+  shm_model big = test_vdp;
+  big.n_states = SHM_ORBIT_MAX_STATES + 1;
+  shm_error err;
+  CHECK(shm_flow_create(&big, NULL, NULL, &err) == NULL);
+  CHECK(err.status == SHM_EINVAL && strstr(err.msg, "test-vdp") && strstr(err.msg, "33 states"));
+  CHECK(shm_flow_create(NULL, NULL, NULL, &err) == NULL && err.status == SHM_EINVAL);
+  shm_flow *fl = shm_flow_create(&test_vdp, NULL, NULL, &err);
+  CHECK(fl != NULL);
+  shm_flow_destroy(fl);
+}
+
 static void test_monodromy_fd(const double *p, const shm_orbit *orb) {
   const shm_model *m = &shm_model_somieski;
   shm_ode_options o;
   shm_ode_options_default(&o);
   o.rtol = 1e-12;
   o.atol = 1e-14;
-  shm_flow *fl = shm_flow_create(m, NULL, &o);
+  shm_flow *fl = shm_flow_create(m, NULL, &o, NULL);
   CHECK(fl != NULL);
   if (!fl)
     return;
@@ -208,7 +221,7 @@ static void settle(const double *p, double t_end, double *psi_amp, double *alpha
   shm_ode_options_default(&o);
   o.rtol = 1e-11;
   o.atol = 1e-13;
-  shm_ode *ode = shm_ode_create(NULL, &sys, &o);
+  shm_ode *ode = shm_ode_create(NULL, &sys, &o, NULL);
   ev_ctx ec = {p};
   shm_ode_set_events(ode, 2, psi_events, NULL, &ec);
   double x[3] = {0.01, 0, 0};
@@ -240,7 +253,7 @@ static void settle(const double *p, double t_end, double *psi_amp, double *alpha
 
 static void test_somieski(void) {
   const shm_model *m = &shm_model_somieski;
-  shm_params *ps = shm_params_create(m);
+  shm_params *ps = shm_params_create(m, NULL);
   shm_error err;
   shm_params_set(ps, "V", 50, "test", &err);
   shm_params_set(ps, "k", -10, "test", &err);
@@ -271,6 +284,7 @@ static void test_somieski(void) {
 }
 
 int main(void) {
+  test_flow_errors();
   test_hopf_normal_form();
   test_van_der_pol();
   test_somieski();

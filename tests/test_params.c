@@ -16,7 +16,7 @@ static void write_file(const char *path, const char *text) {
 }
 
 static void test_defaults_and_derived(void) {
-  shm_params *ps = shm_params_create(M);
+  shm_params *ps = shm_params_create(M, NULL);
   CHECK(ps != NULL);
   CHECK_STATUS(shm_params_finish(ps, NULL), SHM_OK);
   /* Table 1, in SI: delta 5 deg, alpha_g 10 deg. */
@@ -46,8 +46,24 @@ static void test_defaults_and_derived(void) {
 }
 
 static void test_errors(void) {
-  shm_params *ps = shm_params_create(M);
   shm_error err;
+  /* Creation: no model, a model with more parameters than a set holds. */
+  CHECK(shm_params_create(NULL, &err) == NULL);
+  CHECK_STATUS(err.status, SHM_EINVAL);
+  CHECK_CONTAINS(err.msg, "no model");
+  shm_model huge = *M;
+  huge.n_params = SHM_MAX_PARAMS + 1;
+  CHECK(shm_params_create(&huge, &err) == NULL);
+  CHECK_STATUS(err.status, SHM_EINVAL);
+  CHECK_CONTAINS(err.msg, "257 parameters");
+  CHECK(shm_params_clone(NULL, &err) == NULL);
+  CHECK_STATUS(err.status, SHM_EINVAL);
+
+  shm_params *ps = shm_params_create(M, &err);
+  CHECK(ps != NULL);
+  shm_params *copy = shm_params_clone(ps, &err);
+  CHECK(copy != NULL && copy->model == M && copy->value[SHM_SOM_V] == ps->value[SHM_SOM_V]);
+  shm_params_destroy(copy);
   CHECK_STATUS(shm_params_assign(ps, "sigmaa=0.3", "--set", &err), SHM_EUNKNOWN);
   CHECK_CONTAINS(err.msg, "did you mean 'sigma'");
   CHECK_STATUS(shm_params_assign(ps, "Vel=3", "--set", &err), SHM_EUNKNOWN);
@@ -77,7 +93,7 @@ static void test_ini(void) {
   char path[] = "/tmp/shimmy-test-XXXXXX";
   const int fd = mkstemp(path);
   close(fd);
-  shm_params *ps = shm_params_create(M);
+  shm_params *ps = shm_params_create(M, NULL);
   shm_error err;
   write_file(path, "; a gear\n[parameters]\nV = 62.5\nk=-20 ; inline comment\n"
                    "delta = 4.5\n");

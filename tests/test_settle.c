@@ -88,7 +88,7 @@ static void test_hopf(void) {
 
 static void test_somieski(void) {
   const shm_model *m = shm_model_find("somieski");
-  shm_params *ps = shm_params_create(m);
+  shm_params *ps = shm_params_create(m, NULL);
   shm_params_finish(ps, NULL);
   shm_settle_options so;
   shm_settle_options_default(m, &so);

@@ -42,7 +42,7 @@ static double hurwitz(const double *p, double *a1) {
 }
 
 static shm_params *params_of(const char *model) {
-  shm_params *ps = shm_params_create(shm_model_find(model));
+  shm_params *ps = shm_params_create(shm_model_find(model), NULL);
   shm_error err;
   if (!ps || shm_params_finish(ps, &err) != SHM_OK) {
     fprintf(stderr, "cannot make the parameters of %s\n", model);

@@ -16,7 +16,7 @@
 static const char *shimmy;
 
 static shm_params *gear(const char *model, const char *set1, const char *set2) {
-  shm_params *ps = shm_params_create(shm_model_find(model));
+  shm_params *ps = shm_params_create(shm_model_find(model), NULL);
   shm_error err;
   if (set1)
     CHECK_STATUS(shm_params_assign(ps, set1, "test", &err), SHM_OK);

@@ -28,7 +28,7 @@
 static const char *shimmy;
 
 static shm_params *params_for(const char *model, const char *set) {
-  shm_params *ps = shm_params_create(shm_model_find(model));
+  shm_params *ps = shm_params_create(shm_model_find(model), NULL);
   if (set)
     CHECK_STATUS(shm_params_assign(ps, set, "--set", NULL), SHM_OK);
   CHECK_STATUS(shm_params_finish(ps, NULL), SHM_OK);

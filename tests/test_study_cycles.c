@@ -53,7 +53,7 @@ static const shm_model hopf = {.name = "test-hopf",
                                .roles = hopf_roles};
 
 static shm_params *params_of(const shm_model *m, const char *const *set, size_t n_set) {
-  shm_params *ps = shm_params_create(m);
+  shm_params *ps = shm_params_create(m, NULL);
   for (size_t i = 0; i + 1 < n_set; i += 2)
     shm_params_set(ps, set[i], atof(set[i + 1]), "test", NULL);
   shm_params_finish(ps, NULL);

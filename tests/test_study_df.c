@@ -24,7 +24,7 @@ static const char *shimmy;
 static const shm_model *M;
 
 static shm_params *nominal(void) {
-  shm_params *ps = shm_params_create(M);
+  shm_params *ps = shm_params_create(M, NULL);
   shm_params_finish(ps, NULL);
   return ps;
 }
@@ -305,7 +305,7 @@ static const shm_model toy = {.name = "toy",
                               .rhs_quasi = toy_quasi};
 
 static void test_tables_toy(void) {
-  shm_params *ps = shm_params_create(&toy);
+  shm_params *ps = shm_params_create(&toy, NULL);
   CHECK_STATUS(shm_params_finish(ps, NULL), SHM_OK);
   shm_df_options o = shm_df_options_default();
   o.table_samples = 41;
@@ -495,7 +495,7 @@ static void test_bad_options(void) {
   /* A model without static nonlinearities. */
   shm_model bare = toy;
   bare.n_nonlin = 0;
-  shm_params *pb = shm_params_create(&bare);
+  shm_params *pb = shm_params_create(&bare, NULL);
   shm_params_finish(pb, NULL);
   CHECK_STATUS(shm_df_run(pb, &o, &r, &err), SHM_EINVAL);
   CHECK_CONTAINS(err.msg, "no static nonlinearities");

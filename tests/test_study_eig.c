@@ -25,7 +25,7 @@
 static const char *shimmy;
 
 static shm_params *params_for(const char *model, size_t n_set, const char *const *set) {
-  shm_params *ps = shm_params_create(shm_model_find(model));
+  shm_params *ps = shm_params_create(shm_model_find(model), NULL);
   for (size_t i = 0; i < n_set; i++)
     CHECK_STATUS(shm_params_assign(ps, set[i], "--set", NULL), SHM_OK);
   CHECK_STATUS(shm_params_finish(ps, NULL), SHM_OK);

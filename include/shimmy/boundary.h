@@ -196,8 +196,9 @@ typedef struct {
 /* Every crossing of parameter `param` in [lo, hi] (other parameters from ps
  * with n_fixed replaced), sorted by value. The scan uses `n_scan` points
  * (>= 2; 0: 401); crossings closer than a scan interval can be missed.
- * *out is allocated (free()), *n_out set; both NULL/0 when none. Failures to
- * refine a crossing come back as SHM_ENOCONV with the place. */
+ * *out is allocated (release it with shm_free), *n_out set; both NULL/0
+ * when none. Failures to refine a crossing come back as SHM_ENOCONV with
+ * the place. */
 shm_status shm_crossings_find(const shm_params *ps, size_t param, double lo, double hi,
                               size_t n_fixed, const size_t *fixed, const double *fixed_si,
                               size_t n_scan, shm_crossing **out, size_t *n_out,
@@ -220,7 +221,7 @@ typedef struct {
 /* The values of q in [q_lo, q_hi] for which the equilibrium is stable for
  * every p in [p_lo, p_hi] (e.g. p = V, q = k: the damping needed up to
  * V_max), as disjoint intervals in increasing order (*out allocated,
- * free()); none: *n_out = 0. Method: the boundary curves in the (p, q) box;
+ * shm_free); none: *n_out = 0. Method: the boundary curves in the (p, q) box;
  * the ends are the extrema of q along the curves (refined by golden-section
  * search on q(p) solved at fixed p) and the curves' ends on the edges
  * p = p_lo, p_hi; each interval between them is checked by eigenvalues at

@@ -126,10 +126,12 @@ typedef struct shm_ode shm_ode;
 
 /* Create an integrator for `sys` (copied; sys->user must outlive the
  * integrator) with `method` (NULL: shm_ode_method_default()) and `opt`
- * (copied; NULL: the defaults). NULL on allocation failure, or if sys has no
- * rhs or has switching surfaces without a switching function. */
+ * (copied; NULL: the defaults); the caller owns it (shm_ode_destroy). NULL
+ * with the reason in err: SHM_EINVAL if sys has no rhs, has switching
+ * surfaces without a switching function, or lacks the Taylor coefficients
+ * the method needs; SHM_ENOMEM. */
 shm_ode *shm_ode_create(const shm_ode_method *method, const shm_system *sys,
-                        const shm_ode_options *opt);
+                        const shm_ode_options *opt, shm_error *err);
 void shm_ode_destroy(shm_ode *ode); /* NULL-safe */
 
 /* User events (may be called before shm_ode_init; n = 0 removes them).

@@ -27,9 +27,12 @@ typedef struct {
   char (*source)[96];   /* [n_params] "default", "derived", "gear.ini:12", "--set" */
 } shm_params;
 
-/* Defaults of `model` with derived values filled. NULL on allocation failure. */
-shm_params *shm_params_create(const shm_model *model);
-shm_params *shm_params_clone(const shm_params *ps);
+/* Defaults of `model` with derived values filled; the caller owns the set
+ * (shm_params_destroy). NULL with the reason in err: SHM_EINVAL (no model, or
+ * one with more than SHM_MAX_PARAMS parameters), SHM_ENOMEM. */
+shm_params *shm_params_create(const shm_model *model, shm_error *err);
+/* A copy of ps (values, given flags, sources), or NULL with err as above. */
+shm_params *shm_params_clone(const shm_params *ps, shm_error *err);
 void shm_params_destroy(shm_params *ps); /* NULL-safe */
 
 /* Set parameter `name` to `value` in display units. Checks the name (an

@@ -1,4 +1,62 @@
-/* shimmy.h: the umbrella header of the shimmy library. */
+/* shimmy.h: the umbrella header of the shimmy library; it includes every
+ * public header. Build against the installed library with
+ *   cc prog.c $(pkg-config --cflags --libs shimmy)
+ * or, in CMake, find_package(shimmy) and target_link_libraries(prog shimmy::shimmy).
+ *
+ * Conventions for every module.
+ *
+ * Errors. A function that can fail returns an shm_status (or a pointer,
+ * NULL on failure) and fills its `shm_error *err` (when non-NULL) with the
+ * status and a message naming the input at fault. Create functions too:
+ * shm_params_create, shm_params_clone, shm_ode_create, shm_flow_create,
+ * shm_csv_open, shm_plot_create, shm_simulation_csv_open never return NULL
+ * without a reason in err. The library never prints and never exits
+ * (PLplot's few unrecoverable errors aside: shimmy/plot.h).
+ *
+ * Ownership. What a call creates, the caller owns and releases with the
+ * function named beside it: X_create / X_destroy (params, ode, flow, plot),
+ * the studies' shm_X_run / shm_X_free, shm_simulate_history /
+ * shm_history_free, shm_sweep_parse / shm_sweep_free, shm_branch_init /
+ * shm_branch_free, shm_boundary_compute / shm_boundary_result_free, and a CSV
+ * file's open / close or abort. Plain arrays handed out (shm_crossings_find,
+ * shm_require_stable) are released with shm_free. Every release function is
+ * NULL-safe. Results own their arrays; strings and arrays returned as
+ * `const` (names, descriptions, shm_version, the model and method tables)
+ * belong to the library and live as long as the process. Options structures
+ * and the sweeps they point to are read during the call only, unless the
+ * header says the result keeps a copy. A model descriptor (shm_model) must
+ * outlive every object made from it.
+ *
+ * Thread safety. The library has no global mutable state (one internal lock
+ * serialises PLplot rendering). Hence, module by module:
+ *   status, version      any thread.
+ *   model, model_ext,    the registry and the models are constant tables;
+ *   somieski, gear5d,    their functions are pure: any thread, concurrently.
+ *   landing
+ *   params, sweep        a parameter set may be read (shm_params_eval, every
+ *                        analysis) from many threads at once; setting,
+ *                        loading or finishing it must not overlap any other
+ *                        use of the same set. Distinct sets: independent.
+ *   ode, taylor          an shm_ode is used by one thread at a time;
+ *                        distinct integrators run concurrently. The system's
+ *                        callbacks run on the thread that drives it.
+ *   simulate, settle,    the functions are reentrant: concurrent calls on
+ *   linear, boundary,    distinct or shared read-only inputs are safe. An
+ *   df, orbit,           shm_flow (orbit.h) is a workspace: one thread at a
+ *   continuation         time. An shm_branch is written by its call only.
+ *   study_*              a study may run concurrently with other studies on
+ *                        the same read-only parameter set; it runs its own
+ *                        OpenMP threads (control.threads), calls the model
+ *                        from them (so a model's callbacks must be
+ *                        reentrant), and calls progress and on_point from
+ *                        the calling thread only. A result is read-only
+ *                        once returned: any number of readers.
+ *   csv                  an shm_csv or shm_simulation_csv is written by one
+ *                        thread at a time; distinct files concurrently.
+ *   plot                 a figure handle is filled by one thread at a time,
+ *                        distinct handles in parallel; shm_plot_finish may be
+ *                        called from several threads (rendering is
+ *                        serialised); no other PLplot use may overlap it. */
 #ifndef SHIMMY_SHIMMY_H
 #define SHIMMY_SHIMMY_H
 

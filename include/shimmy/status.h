@@ -57,7 +57,16 @@ shm_status shm_error_set(shm_error *err, shm_status status, const char *fmt, ...
 /* Reset err (if non-NULL) to SHM_OK with an empty message. */
 void shm_error_clear(shm_error *err);
 
-/* The library version, e.g. "0.1.0". */
+/* Release a plain buffer that a library function allocated for the caller
+ * (the arrays of shm_crossings_find and shm_require_stable); NULL-safe. A
+ * program, or a binding in another language, frees through the library
+ * rather than its own C runtime's free(). Objects with their own
+ * destructor (shm_params_destroy, the studies' *_free, ...) are released by
+ * it, never by shm_free. */
+void shm_free(void *p);
+
+/* The library version, e.g. "0.1.0"; <shimmy/version.h>'s SHM_VERSION_STRING
+ * for the headers the program was compiled with. */
 const char *shm_version(void);
 
 #ifdef __cplusplus

@@ -202,10 +202,10 @@ int cli_load_params(const cli_common *common, shm_params **out) {
     fprintf(stderr, ")\n");
     return CLI_USAGE;
   }
-  shm_params *ps = shm_params_create(m);
-  if (!ps)
-    return cli_error(CLI_FAIL, "out of memory");
   shm_error err;
+  shm_params *ps = shm_params_create(m, &err);
+  if (!ps)
+    return cli_error(CLI_FAIL, "%s", err.msg);
   shm_error_clear(&err);
   shm_status st = SHM_OK;
   if (common->params_file)

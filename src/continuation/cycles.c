@@ -346,10 +346,10 @@ shm_status shm_cont_cycles_from_hopf(const shm_params *ps, size_t ip, double lo,
   st = shm_hopf_analyse(m, c.p, x_hopf, 1, &c.hopf, err);
   if (st != SHM_OK)
     return st;
-  c.fl = shm_flow_create(m, opt->orbit.method, &opt->orbit.ode);
+  shm_error fe;
+  c.fl = shm_flow_create(m, opt->orbit.method, &opt->orbit.ode, &fe);
   if (!c.fl)
-    return shm_error_set(err, SHM_EINVAL, "cycles: model '%s' unsupported or out of memory",
-                         m->name);
+    return shm_error_set(err, fe.status, "cycles: %s", fe.msg);
   memcpy(c.x_eq, x_hopf, n * sizeof *c.x_eq);
   c.hopf_start = 1;
   c.T0 = 2 * M_PI / c.hopf.omega;
@@ -436,10 +436,10 @@ shm_status shm_cont_cycles_from_orbit(const shm_params *ps, size_t ip, double lo
     return st;
   const shm_model *m = c.m;
   const size_t n = c.n;
-  c.fl = shm_flow_create(m, opt->orbit.method, &opt->orbit.ode);
+  shm_error fe;
+  c.fl = shm_flow_create(m, opt->orbit.method, &opt->orbit.ode, &fe);
   if (!c.fl)
-    return shm_error_set(err, SHM_EINVAL, "cycles: model '%s' unsupported or out of memory",
-                         m->name);
+    return shm_error_set(err, fe.status, "cycles: %s", fe.msg);
   c.T0 = T;
   unsigned char block[NMAX + 2];
   memset(block, 0, sizeof block);

@@ -406,10 +406,10 @@ shm_status shm_cont_lp_curve(const shm_params *ps, size_t ip, double lo, double 
   if (n > NMAX || m->n_outputs > NMAX)
     return shm_error_set(err, SHM_EINVAL, "LP curve: model '%s' has too many states", m->name);
   branch_setup(br, SHM_BRANCH_LP_CURVE, n, n + m->n_outputs, ip, ip2);
-  c.fl = shm_flow_create(m, opt->orbit.method, &opt->orbit.ode);
+  shm_error fe;
+  c.fl = shm_flow_create(m, opt->orbit.method, &opt->orbit.ode, &fe);
   if (!c.fl)
-    return shm_error_set(err, SHM_EINVAL, "LP curve: model '%s' unsupported or out of memory",
-                         m->name);
+    return shm_error_set(err, fe.status, "LP curve: %s", fe.msg);
   c.pscale[0] = cont_param_scale(opt->param_scale, lo, hi);
   c.pscale[1] = cont_param_scale(opt->param2_scale, lo2, hi2);
   double u0[NMAX + 3], t0[NMAX + 3], scale[NMAX + 3];

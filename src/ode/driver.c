@@ -137,12 +137,22 @@ void shm_ode_destroy(shm_ode *o) {
 }
 
 shm_ode *shm_ode_create(const shm_ode_method *method, const shm_system *sys,
-                        const shm_ode_options *opt) {
-  if (!sys || !sys->rhs || (sys->n_switch && !sys->switching))
+                        const shm_ode_options *opt, shm_error *err) {
+  if (!sys || !sys->rhs) {
+    shm_error_set(err, SHM_EINVAL, "ode: the system has no right-hand side");
     return NULL;
+  }
+  if (sys->n_switch && !sys->switching) {
+    shm_error_set(err, SHM_EINVAL,
+                  "ode: the system has %zu switching surfaces but no switching function",
+                  sys->n_switch);
+    return NULL;
+  }
   shm_ode *o = calloc(1, sizeof *o);
-  if (!o)
+  if (!o) {
+    shm_error_set(err, SHM_ENOMEM, "ode: out of memory");
     return NULL;
+  }
   o->method = method ? method : shm_ode_method_default();
   o->sys = *sys;
   if (opt)
@@ -157,11 +167,23 @@ shm_ode *shm_ode_create(const shm_ode_method *method, const shm_system *sys,
   o->xtmp = o->x1 + o->n;
   o->sw_t = (double *)(void *)(o->sw_idx + (sys->n_switch ? sys->n_switch : 1));
   o->ws = o->method->create(&o->sys, &o->opt);
-  if (!o->ws)
-    goto fail;
+  if (!o->ws) {
+    const char *name = o->method->name;
+    const int no_series = shm_ode_method_needs_series(o->method) && !sys->taylor;
+    shm_ode_destroy(o);
+    if (no_series)
+      shm_error_set(err, SHM_EINVAL,
+                    "ode: the %s integrator needs the system's Taylor coefficients, and it has none",
+                    name);
+    else
+      shm_error_set(err, SHM_ENOMEM, "ode: out of memory for the %s integrator (%zu states)",
+                    name, sys->n);
+    return NULL;
+  }
   return o;
 fail:
   shm_ode_destroy(o);
+  shm_error_set(err, SHM_ENOMEM, "ode: out of memory for %zu states", sys->n);
   return NULL;
 }
 

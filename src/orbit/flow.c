@@ -202,14 +202,26 @@ void shm_flow_destroy(shm_flow *fl) {
 }
 
 shm_flow *shm_flow_create(const shm_model *model, const shm_ode_method *method,
-                          const shm_ode_options *opt) {
-  if (!model || !model->rhs || model->n_states == 0 || model->n_states > NMAX ||
-      model->n_params > SHM_MAX_PARAMS || model->n_outputs > NMAX ||
-      (model->n_outputs && !model->output))
+                          const shm_ode_options *opt, shm_error *err) {
+  if (!model || !model->rhs) {
+    shm_error_set(err, SHM_EINVAL, "flow: no model, or a model without a right-hand side");
     return NULL;
+  }
+  if (model->n_states == 0 || model->n_states > NMAX || model->n_outputs > NMAX ||
+      model->n_params > SHM_MAX_PARAMS || (model->n_outputs && !model->output)) {
+    shm_error_set(err, SHM_EINVAL,
+                  "flow: model '%s' has %zu states, %zu outputs%s and %zu parameters; the "
+                  "flow takes 1 to %d states, at most %d outputs and %d parameters",
+                  model->name, model->n_states, model->n_outputs,
+                  (model->n_outputs && !model->output) ? " (without an output function)" : "",
+                  model->n_params, NMAX, NMAX, SHM_MAX_PARAMS);
+    return NULL;
+  }
   shm_flow *fl = calloc(1, sizeof *fl);
-  if (!fl)
+  if (!fl) {
+    shm_error_set(err, SHM_ENOMEM, "flow: out of memory");
     return NULL;
+  }
   const size_t n = model->n_states;
   fl->model = model;
   fl->method = method ? method : shm_ode_method_default();
@@ -221,6 +233,7 @@ shm_flow *shm_flow_create(const shm_model *model, const shm_ode_method *method,
   fl->gbuf = calloc(model->n_switch ? model->n_switch : 1, sizeof(double));
   if (!fl->u || !fl->gbuf) {
     shm_flow_destroy(fl);
+    shm_error_set(err, SHM_ENOMEM, "flow: out of memory for model '%s'", model->name);
     return NULL;
   }
   fl->c.model = model;
@@ -231,7 +244,7 @@ shm_flow *shm_flow_create(const shm_model *model, const shm_ode_method *method,
 }
 
 /* The integrator of configuration cfg (with events or not), made on first use. */
-static shm_ode *get_ode(shm_flow *fl, int cfg, int events) {
+static shm_ode *get_ode(shm_flow *fl, int cfg, int events, shm_error *err) {
   if (fl->ode[cfg][events])
     return fl->ode[cfg][events];
   const shm_model *m = fl->model;
@@ -242,10 +255,11 @@ static shm_ode *get_ode(shm_flow *fl, int cfg, int events) {
   sys.switching = m->switching ? flow_switching : NULL;
   sys.on_switch = flow_on_switch;
   sys.user = &fl->c;
-  shm_ode *ode = shm_ode_create(fl->method, &sys, &fl->opt);
+  shm_ode *ode = shm_ode_create(fl->method, &sys, &fl->opt, err);
   if (ode && events &&
       shm_ode_set_events(ode, m->n_states + m->n_outputs, flow_events, NULL, &fl->c) != SHM_OK) {
     shm_ode_destroy(ode);
+    shm_error_set(err, SHM_ENOMEM, "flow: out of memory for the events of model '%s'", m->name);
     ode = NULL;
   }
   fl->ode[cfg][events] = ode;
@@ -267,9 +281,10 @@ shm_status shm_flow_run(shm_flow *fl, const double *p, const double *x0, double 
   if (sens && !(want->dp_h > 0))
     return shm_error_set(err, SHM_EINVAL, "flow: parameter step dp_h = %g must be > 0",
                          want->dp_h);
-  shm_ode *ode = get_ode(fl, cfg, events);
+  shm_error oe;
+  shm_ode *ode = get_ode(fl, cfg, events, &oe);
   if (!ode)
-    return shm_error_set(err, SHM_ENOMEM, "flow: out of memory (model '%s')", m->name);
+    return shm_error_set(err, oe.status, "flow (model '%s'): %s", m->name, oe.msg);
   c->p = p;
   c->cfg = cfg;
   c->T = T;

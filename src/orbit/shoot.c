@@ -107,12 +107,10 @@ shm_status shm_orbit_evaluate(const shm_model *m, const double *p, const double 
   }
   if (!m || !p || !x0 || !orb)
     return shm_error_set(err, SHM_EINVAL, "orbit: NULL argument");
-  shm_flow *fl = shm_flow_create(m, opt->method, &opt->ode);
+  shm_error fe;
+  shm_flow *fl = shm_flow_create(m, opt->method, &opt->ode, &fe);
   if (!fl)
-    return shm_error_set(err, SHM_EINVAL,
-                         "orbit: model '%s' unsupported (more than %d states or outputs) or "
-                         "out of memory",
-                         m->name, NMAX);
+    return shm_error_set(err, fe.status, "orbit: %s", fe.msg);
   const shm_status st = evaluate(fl, m, p, x0, T, orb, err);
   shm_flow_destroy(fl);
   if (st == SHM_OK)
@@ -191,12 +189,10 @@ shm_status shm_orbit_shoot(const shm_model *m, const double *p, const double *x_
   if (opt->phase == SHM_PHASE_SECTION && opt->phase_state >= n)
     return shm_error_set(err, SHM_EINVAL, "shooting: phase state %zu out of range (%zu states)",
                          opt->phase_state, n);
-  shm_flow *fl = shm_flow_create(m, opt->method, &opt->ode);
+  shm_error fe;
+  shm_flow *fl = shm_flow_create(m, opt->method, &opt->ode, &fe);
   if (!fl)
-    return shm_error_set(err, SHM_EINVAL,
-                         "shooting: model '%s' unsupported (more than %d states or outputs) or "
-                         "out of memory",
-                         m->name, NMAX);
+    return shm_error_set(err, fe.status, "shooting: %s", fe.msg);
   double x[NMAX], xt[NMAX], fg[NMAX], fT[NMAX], M[NMAX * NMAX], c[NMAX];
   double r[NMAX + 1], rt[NMAX + 1], fTt[NMAX], Mt[NMAX * NMAX], ct[NMAX];
   double A[(NMAX + 1) * (NMAX + 1)], d[NMAX + 1];

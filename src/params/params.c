@@ -7,17 +7,31 @@
 #include <stdlib.h>
 #include <string.h>
 
-shm_params *shm_params_create(const shm_model *model) {
-  const size_t n = model->n_params;
-  shm_params *ps = calloc(1, sizeof *ps);
-  if (!ps)
+shm_params *shm_params_create(const shm_model *model, shm_error *err) {
+  if (!model) {
+    shm_error_set(err, SHM_EINVAL, "params: no model given");
     return NULL;
+  }
+  const size_t n = model->n_params;
+  if (n > SHM_MAX_PARAMS || (n > 0 && !model->params)) {
+    shm_error_set(err, SHM_EINVAL, "params: model '%s' declares %zu parameters%s (at most %d)",
+                  model->name ? model->name : "?", n, model->params ? "" : " but no table",
+                  SHM_MAX_PARAMS);
+    return NULL;
+  }
+  shm_params *ps = calloc(1, sizeof *ps);
+  if (!ps) {
+    shm_error_set(err, SHM_ENOMEM, "params: out of memory for model '%s'", model->name);
+    return NULL;
+  }
   ps->model = model;
   ps->value = calloc(n, sizeof *ps->value);
   ps->given = calloc(n, sizeof *ps->given);
   ps->source = calloc(n, sizeof *ps->source);
   if (!ps->value || !ps->given || !ps->source) {
     shm_params_destroy(ps);
+    shm_error_set(err, SHM_ENOMEM, "params: out of memory for the %zu parameters of model '%s'", n,
+                  model->name);
     return NULL;
   }
   for (size_t i = 0; i < n; i++) {
@@ -30,8 +44,12 @@ shm_params *shm_params_create(const shm_model *model) {
   return ps;
 }
 
-shm_params *shm_params_clone(const shm_params *ps) {
-  shm_params *c = shm_params_create(ps->model);
+shm_params *shm_params_clone(const shm_params *ps, shm_error *err) {
+  if (!ps) {
+    shm_error_set(err, SHM_EINVAL, "params: clone of a NULL parameter set");
+    return NULL;
+  }
+  shm_params *c = shm_params_create(ps->model, err);
   if (!c)
     return NULL;
   const size_t n = ps->model->n_params;

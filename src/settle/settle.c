@@ -171,9 +171,10 @@ shm_status shm_settle(const shm_model *model, const double *p, const shm_ode_met
   ctx.mode = shm_model_initial_mode(model, 0.0, x, p);
   shm_system sys;
   shm_model_system(&ctx, &sys);
-  shm_ode *ode = shm_ode_create(method, &sys, ode_opt);
+  shm_error oe;
+  shm_ode *ode = shm_ode_create(method, &sys, ode_opt, &oe);
   if (!ode)
-    return shm_error_set(err, SHM_ENOMEM, "settle: out of memory");
+    return shm_error_set(err, oe.status, "settle: %s", oe.msg);
   event_ctx ec = {.ctx = &ctx, .sec = opt->section_state, .out = opt->amp_output};
   const int dirs[2] = {0, 0};
   shm_status st = shm_ode_set_events(ode, opt->amp_output >= 0 ? 2 : 1, settle_events, dirs, &ec);

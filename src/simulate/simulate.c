@@ -104,10 +104,11 @@ shm_status shm_simulate(const shm_model *model, const double *p, const shm_ode_m
     x[i] = x0[i];
   ctx.mode = shm_model_initial_mode(model, 0.0, x, p);
   shm_model_system(&ctx, &sys);
-  shm_ode *ode = shm_ode_create(method, &sys, opt);
-  shm_status st = ode ? run(ode, &ctx, x, x + n, t_end, dt, sample, user) : SHM_ENOMEM;
+  shm_error oe;
+  shm_ode *ode = shm_ode_create(method, &sys, opt, &oe);
+  shm_status st = ode ? run(ode, &ctx, x, x + n, t_end, dt, sample, user) : oe.status;
   if (st != SHM_OK)
-    shm_error_set(err, st, "simulate: %s", ode ? shm_ode_last_error(ode) : "out of memory");
+    shm_error_set(err, st, "simulate: %s", ode ? shm_ode_last_error(ode) : oe.msg);
   if (stats && ode)
     shm_ode_get_stats(ode, stats);
   shm_ode_destroy(ode);

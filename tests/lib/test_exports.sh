@@ -19,11 +19,12 @@ for s in "${exported[@]}"; do
   grep -qw -- "$s" "$headers"/*.h && ok || bad "exported symbol '$s' is declared in no public header"
 done
 
-# The functions the public headers declare (a name followed by '('), all
-# exported, less the static inline functions the headers define.
-mapfile -t inline < <(grep -hoE 'static inline [^(]*\bshm_[a-z0-9_]+\(' "$headers"/*.h |
+# The functions the public headers declare (a name followed by '(' outside
+# comments), all exported, less the static inline functions they define.
+code=$(perl -0777 -pe 's{/\*.*?\*/}{}gs; s{//[^\n]*}{}g' "$headers"/*.h)
+mapfile -t inline < <(grep -oE 'static inline [^(]*\bshm_[a-z0-9_]+\(' <<<"$code" |
                       grep -oE 'shm_[a-z0-9_]+' | sort -u)
-mapfile -t declared < <(grep -hoE '\bshm_[a-z0-9_]+[[:space:]]*\(' "$headers"/*.h |
+mapfile -t declared < <(grep -oE '\bshm_[a-z0-9_]+[[:space:]]*\(' <<<"$code" |
                         sed -E 's/[[:space:]]*\($//' | sort -u |
                         grep -vxF -f <(printf '%s\n' "${inline[@]}" 'no inline function'))
 [ ${#inline[@]} -gt 0 ] && [ ${#declared[@]} -gt 100 ] && ok || bad "parsing the headers: ${#inline[@]} inline, ${#declared[@]} declared"

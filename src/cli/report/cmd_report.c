@@ -30,10 +30,10 @@ static int parse_speeds(const char *v, double *lo, double *hi) {
 static int is_nominal(const shm_params *ps) {
   if (strcmp(ps->model->name, "somieski") != 0)
     return 0;
-  shm_params *d = shm_params_create(ps->model);
+  shm_error err;
+  shm_params *d = shm_params_create(ps->model, &err);
   if (!d)
     return 0;
-  shm_error err;
   int same = shm_params_finish(d, &err) == SHM_OK;
   for (size_t i = 0; same && i < ps->model->n_params; i++)
     if (fabs(d->value[i] - ps->value[i]) > 1e-12 * fmax(1.0, fabs(d->value[i])))
