@@ -41,3 +41,12 @@ target_compile_options(test_version PRIVATE ${SHIMMY_WARNINGS})
 target_compile_definitions(test_version PRIVATE SHIMMY_PROJECT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(test_version PRIVATE libshimmy)
 add_test(NAME lib_test_version COMMAND test_version)
+
+# Installing into a temporary prefix and building examples/c against it
+# (pkg-config and find_package). Not in the sanitizer build: the examples
+# are plain programs and cannot load an instrumented library.
+if(NOT SHIMMY_SANITIZE)
+  add_test(NAME install_test_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh
+    ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_COMMAND} ${CMAKE_C_COMPILER})
+  set_tests_properties(install_test_install PROPERTIES LABELS install)
+endif()
