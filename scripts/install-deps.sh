@@ -7,9 +7,10 @@
 set -euo pipefail
 
 # The C library's headers come with g++ (libstdc++-dev), BLAS and LAPACK with
-# liblapacke-dev; plplot-driver-cairo draws the PNG and PDF figures.
+# liblapacke-dev; plplot-driver-cairo draws the PNG and PDF figures; python3
+# writes the manual page, man-db reads it back in the install test.
 pkgs=(cmake make gcc g++ pkg-config libsundials-dev liblapacke-dev
-      libplplot-dev plplot-driver-cairo libinih-dev python3)
+      libplplot-dev plplot-driver-cairo libinih-dev python3 man-db)
 for a in "$@"; do
   case "$a" in
     --bench) pkgs+=(python3-scipy python3-numpy auto-07p hyperfine bc time) ;; # bc, time: bench/*.sh
