@@ -9,3 +9,8 @@ target_link_options(bench_sim PRIVATE -Wl,--as-needed)
 add_executable(bench_dtoa bench_dtoa.c)
 target_compile_options(bench_dtoa PRIVATE ${SHIMMY_WARNINGS})
 target_link_libraries(bench_dtoa PRIVATE libshimmy)
+
+# The simulation as a function for sim_inproc.py (ctypes, in one Python process).
+add_library(bench_inproc MODULE sim_inproc.c)
+target_compile_options(bench_inproc PRIVATE ${SHIMMY_WARNINGS})
+target_link_libraries(bench_inproc PRIVATE libshimmy)
