@@ -15,9 +15,11 @@
  *   lambda'   = V sin(th) + (e_eff - a) psi' cos(phi) cos(th) - (V/sigma) lambda cos(th)
  *               + L cos(delta) delta'
  *
- * Stiffnesses, dampings, kappa and cMa are positive magnitudes (restoring);
- * Somieski's model (somieski.c) writes the same moments with negative c, k,
- * kappa and cMa. Tyre laws (per unit Fz): a Magic-Formula-like side force
+ * Stiffnesses, dampings, kappa and cMa are positive magnitudes (restoring),
+ * as the source writes them, so that its published values can be typed as
+ * they stand; Somieski's model (somieski.c) writes the same moments with
+ * negative c, k, kappa and cMa. Each such parameter's description says so,
+ * and the roles (shm_role_binding.sign) tell the analyses. Tyre laws (per unit Fz): a Magic-Formula-like side force
  * Fy/Fz = s atan(B tan alpha) cos(C atan(B tan alpha)) = s u cos(C u) with
  * u = atan(B lambda/sigma) (smooth), and the sine-arch aligning moment
  * Mz/Fz = -cMa (alpha_g/pi) sin(pi alpha/alpha_g), zero beyond alpha_g (a
@@ -71,22 +73,25 @@ static const shm_param_info g5_params[] = {
     [SHM_G5_IX] = {"Ix", "Ix", "kg m^2", 1, 600, 0, HUGE_VAL, SHM_PARAM_LO_OPEN,
                    "moment of inertia of the gear in lateral bending (" TKL ": 600)"},
     [SHM_G5_CPSI] = {"c_psi", "cψ", "N m/rad", 1, 3e5, 0, HUGE_VAL, 0,
-                     "torsional stiffness, positive restores (" TKL ": 3e5)"},
+                     "torsional stiffness, positive restores (somieski writes c = -c_psi) ("
+                     TKL ": 3e5)"},
     [SHM_G5_KPSI] = {"k_psi", "kψ", "N m s/rad", 1, 110, 0, HUGE_VAL, 0,
-                     "torsional damping, positive damps (" TKL ": 110)"},
+                     "torsional damping, positive damps (somieski writes k = -k_psi) ("
+                     TKL ": 110)"},
     [SHM_G5_CDELTA] = {"c_delta", "cδ", "N m/rad", 1, 3.24e6, 0, HUGE_VAL, 0,
                        "lateral-bending stiffness, positive restores (" TKL ": 3.24e6)"},
     [SHM_G5_KDELTA] = {"k_delta", "kδ", "N m s/rad", 1, 1, 0, HUGE_VAL, 0,
                        "lateral-bending damping, positive damps (" TKL ": 1, i.e. "
                        "nearly undamped)"},
     [SHM_G5_KAPPA] = {"kappa", "κ", "N m^2/rad", 1, 570, 0, HUGE_VAL, 0,
-                      "tread-width moment constant, positive damps; fixed, it does not "
+                      "tread-width moment constant, positive damps (somieski: kappa < 0); fixed, it does not "
                       "follow Fz (" TKL ": 570; Somieski's 0.15 a^2 cFa Fz with cFa = 7/rad "
                       "gives 630)"},
     [SHM_G5_SIGMA] = {"sigma", "σ", "m", 1, 0.3, 0, HUGE_VAL, SHM_PARAM_LO_OPEN,
                       "relaxation length of the tyre (" TKL ": 0.3)"},
     [SHM_G5_CMA] = {"cMa", "cMα", "m/rad", 1, 1, 0, HUGE_VAL, 0,
-                    "aligning-moment slope per unit Fz, positive restores (" TKL ": 1)"},
+                    "aligning-moment slope per unit Fz, positive restores (somieski: cMa < 0) ("
+                    TKL ": 1)"},
     [SHM_G5_ALPHA_G] = {"alpha_g", "αg", "deg", DEG, 10, 0, 90,
                         SHM_PARAM_LO_OPEN | SHM_PARAM_HI_OPEN,
                         "slip angle where the aligning moment vanishes (" TKL ": 10)"},
