@@ -6,16 +6,20 @@
 # and is left out). A command that exits non-zero prints "status S  NN"
 # before its files (a report with a failed run is still written).
 set -u
-shimmy=$1 out=$2
+shimmy=$(cd "$(dirname "$1")" && pwd)/$(basename "$1") out=$2
 here=$(cd "$(dirname "$0")" && pwd)
 ex=$(cd "$here/../../examples" && pwd)
 mkdir -p "$out"
+out=$(cd "$out" && pwd)
+# From the examples folder, so that a parameter file's name (which the
+# parameter table records) is the same wherever the tree is checked out.
+cd "$ex"
 n=0
 while IFS= read -r line; do
   case "$line" in ''|'#'*) continue ;; esac
   n=$((n + 1))
   id=$(printf '%02d' "$n")
-  line=${line//@EX@/$ex}
+  line=${line//@EX@/.}
   plot=()
   if [[ "$line" == *' +plot' ]]; then
     line=${line% +plot}
