@@ -64,3 +64,16 @@ add_subdirectory(tests)
 
 # Benchmarks (bench_sim): not built into the tests.
 add_subdirectory(bench)
+
+# MPI (optional): with it the studies that distribute their points
+# (src/study/distribute.c) spread them across the ranks of `mpirun -n N
+# shimmy ...`; without it the same commands run threaded.
+option(SHIMMY_MPI "Build with MPI when it is found" ON)
+if(SHIMMY_MPI)
+  find_package(MPI COMPONENTS C QUIET)
+endif()
+if(SHIMMY_MPI AND MPI_C_FOUND)
+  target_link_libraries(libshimmy PUBLIC MPI::MPI_C)
+  set_source_files_properties(src/study/distribute.c PROPERTIES COMPILE_DEFINITIONS SHIMMY_HAVE_MPI)
+  message(STATUS "shimmy: MPI found (${MPI_C_LIBRARIES})")
+endif()

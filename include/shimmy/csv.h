@@ -22,6 +22,11 @@ typedef struct shm_csv shm_csv;
 
 shm_csv *shm_csv_open(const char *path, shm_error *err);
 
+/* A writer on an open stream f, written as it goes like standard output
+ * (each row reaches f as it ends); shm_csv_close flushes f but does not
+ * close it. For a file appended to row by row (a resumable study). */
+shm_csv *shm_csv_open_stream(FILE *f, shm_error *err);
+
 /* A '#' comment line (printf-style). */
 void shm_csv_comment(shm_csv *csv, const char *fmt, ...)
 #if defined(__GNUC__)

@@ -5,6 +5,7 @@
 #include "shimmy/boundary.h"
 #include "shimmy/continuation.h"
 #include "shimmy/csv.h"
+#include "shimmy/distribute.h"
 #include "shimmy/gear5d.h"
 #include "shimmy/landing.h"
 #include "shimmy/linear.h"
@@ -23,6 +24,8 @@
 #include "shimmy/study_cycles.h"
 #include "shimmy/study_df.h"
 #include "shimmy/study_eig.h"
+#include "shimmy/study_batch.h"
+#include "shimmy/sample.h"
 #include "shimmy/sweep.h"
 
 #endif

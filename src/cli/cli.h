@@ -111,5 +111,6 @@ extern const cli_command cli_cmd_boundary;
 extern const cli_command cli_cmd_critical;
 extern const cli_command cli_cmd_continue;
 extern const cli_command cli_cmd_report;
+extern const cli_command cli_cmd_batch;
 
 #endif

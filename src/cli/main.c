@@ -6,7 +6,7 @@
 
 static const cli_command *const commands[] = {
     &cli_cmd_models, &cli_cmd_params, &cli_cmd_simulate, &cli_cmd_eig, &cli_cmd_limit_cycle,
-    &cli_cmd_boundary, &cli_cmd_critical, &cli_cmd_df,
+    &cli_cmd_boundary, &cli_cmd_critical, &cli_cmd_df, &cli_cmd_batch,
     &cli_cmd_continue,
     &cli_cmd_report,
 };
@@ -22,7 +22,17 @@ static void usage(FILE *f) {
              "'shimmy --version' prints the version.\n");
 }
 
+static int run_main(int argc, char **argv);
+
+/* Under mpirun, join the job around the command (shimmy/distribute.h). */
 int main(int argc, char **argv) {
+  shm_mpi_init(&argc, &argv);
+  const int rc = run_main(argc, argv);
+  shm_mpi_finalize();
+  return rc;
+}
+
+static int run_main(int argc, char **argv) {
   if (argc < 2) {
     usage(stderr);
     return CLI_USAGE;

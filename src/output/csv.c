@@ -192,6 +192,13 @@ shm_csv *shm_csv_open(const char *path, shm_error *err) {
   return csv;
 }
 
+shm_csv *shm_csv_open_stream(FILE *f, shm_error *err) {
+  shm_csv *csv = shm_csv_open(NULL, err);
+  if (csv)
+    csv->out = f;
+  return csv;
+}
+
 /* Hand the bytes waiting in buf on: to stdio for standard output (which
  * buffers it as it would any output); to a file in one write(), after what
  * stdio holds of it (the comments). Through stdio's 4 KiB buffer a block
@@ -337,8 +344,9 @@ shm_status shm_csv_close(shm_csv *csv, shm_error *err) {
   shm_status st = SHM_OK;
   spill(csv);
   if (csv->to_stdout) {
-    if (fflush(stdout) != 0 || ferror(stdout))
-      st = shm_error_set(err, SHM_EIO, "standard output: write error");
+    if (fflush(csv->out) != 0 || ferror(csv->out))
+      st = shm_error_set(err, SHM_EIO, "%s: write error",
+                         csv->out == stdout ? "standard output" : "stream");
   } else if (csv->write_errno) {
     shm_atomic_discard(&csv->af);
     st = shm_error_set(err, SHM_EIO, "%s: write error (%s)", csv->af.path,
@@ -355,7 +363,7 @@ void shm_csv_abort(shm_csv *csv) {
     return;
   if (csv->to_stdout) {
     spill(csv);
-    fflush(stdout);
+    fflush(csv->out);
   }
   else
     shm_atomic_discard(&csv->af);
