@@ -9,7 +9,8 @@ set -euo pipefail
 # The C library's headers come with g++ (libstdc++-dev), BLAS and LAPACK with
 # liblapacke-dev; plplot-driver-cairo draws the PNG and PDF figures.
 pkgs=(cmake make gcc g++ pkg-config libsundials-dev liblapacke-dev
-      libplplot-dev plplot-driver-cairo libinih-dev python3)
+      libplplot-dev plplot-driver-cairo libinih-dev python3
+      libopenmpi-dev openmpi-bin) # MPI: optional for the build, `mpirun -n N shimmy batch`
 for a in "$@"; do
   case "$a" in
     --bench) pkgs+=(python3-scipy python3-numpy auto-07p hyperfine bc time) ;; # bc, time: bench/*.sh
