@@ -99,6 +99,23 @@ file(RELATIVE_PATH SHIMMY_BIN_TO_LIB
   ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
 set_target_properties(shimmy PROPERTIES INSTALL_RPATH "$ORIGIN/${SHIMMY_BIN_TO_LIB}")
 
+# MPI (optional): with it the studies that distribute their points
+# (src/study/distribute.c) spread them across the ranks of `mpirun -n N
+# shimmy ...`; without it the same commands run threaded.
+option(SHIMMY_MPI "Build with MPI when it is found" ON)
+if(SHIMMY_MPI)
+  find_package(MPI COMPONENTS C QUIET)
+endif()
+if(SHIMMY_MPI AND MPI_C_FOUND)
+  # mpi.h for src/study/distribute.c; no public header includes it.
+  target_link_libraries(shimmy_objects PRIVATE MPI::MPI_C)
+  target_link_libraries(libshimmy PRIVATE MPI::MPI_C)
+  target_link_libraries(shimmy_internal PUBLIC MPI::MPI_C)
+  set_source_files_properties(src/study/distribute.c PROPERTIES COMPILE_DEFINITIONS SHIMMY_HAVE_MPI)
+  set(SHIMMY_PC_MPI " mpi-c") # shimmy.pc's Requires.private
+  message(STATUS "shimmy: MPI found (${MPI_C_LIBRARIES})")
+endif()
+
 include(cmake/install.cmake)
 
 enable_testing()

@@ -10,7 +10,8 @@ set -euo pipefail
 # liblapacke-dev; plplot-driver-cairo draws the PNG and PDF figures; python3
 # writes the manual page, man-db reads it back in the install test.
 pkgs=(cmake make gcc g++ pkg-config libsundials-dev liblapacke-dev
-      libplplot-dev plplot-driver-cairo libinih-dev python3 man-db)
+      libplplot-dev plplot-driver-cairo libinih-dev python3 man-db
+      libopenmpi-dev openmpi-bin) # MPI: optional for the build, `mpirun -n N shimmy batch`
 for a in "$@"; do
   case "$a" in
     --bench) pkgs+=(python3-scipy python3-numpy auto-07p hyperfine bc time) ;; # bc, time: bench/*.sh

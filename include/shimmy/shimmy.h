@@ -27,8 +27,9 @@
  * header says the result keeps a copy. A model descriptor (shm_model) must
  * outlive every object made from it.
  *
- * Thread safety. The library has no global mutable state (one internal lock
- * serialises PLplot rendering). Hence, module by module:
+ * Thread safety. The library has no global mutable state but the MPI job it
+ * joins (distribute.h) and one internal lock that serialises PLplot
+ * rendering. Hence, module by module:
  *   status, version      any thread.
  *   model, model_ext,    the registry and the models are constant tables;
  *   somieski, gear5d,    their functions are pure: any thread, concurrently.
@@ -44,6 +45,8 @@
  *   linear, boundary,    distinct or shared read-only inputs are safe. An
  *   df, orbit,           shm_flow (orbit.h) is a workspace: one thread at a
  *   continuation         time. An shm_branch is written by its call only.
+ *   sample               a generator (shm_rng) is one caller's; distinct
+ *                        generators concurrently.
  *   study_*              a study may run concurrently with other studies on
  *                        the same read-only parameter set; it runs its own
  *                        OpenMP threads (control.threads), calls the model
@@ -51,6 +54,8 @@
  *                        reentrant), and calls progress and on_point from
  *                        the calling thread only. A result is read-only
  *                        once returned: any number of readers.
+ *   distribute           shm_mpi_init and shm_mpi_finalize from the main
+ *                        thread, once each, before and after every study.
  *   csv                  an shm_csv or shm_simulation_csv is written by one
  *                        thread at a time; distinct files concurrently.
  *   plot                 a figure handle is filled by one thread at a time,
@@ -64,6 +69,7 @@
 #include "shimmy/continuation.h"
 #include "shimmy/csv.h"
 #include "shimmy/df.h"
+#include "shimmy/distribute.h"
 #include "shimmy/gear5d.h"
 #include "shimmy/landing.h"
 #include "shimmy/linear.h"
@@ -84,6 +90,8 @@
 #include "shimmy/study_cycles.h"
 #include "shimmy/study_df.h"
 #include "shimmy/study_eig.h"
+#include "shimmy/study_batch.h"
+#include "shimmy/sample.h"
 #include "shimmy/sweep.h"
 #include "shimmy/taylor.h"
 #include "shimmy/version.h"
