@@ -49,6 +49,7 @@ target_link_libraries(libshimmy PUBLIC
   PkgConfig::LAPACKE PkgConfig::INIH PkgConfig::PLPLOT
   SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
   OpenMP::OpenMP_C Threads::Threads m)
+target_link_libraries(libshimmy PUBLIC ${CMAKE_DL_LIBS}) # dlopen: src/models/plugin.c
 
 # The command-line tool: a thin client of the public API.
 file(GLOB SHIMMY_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.c src/cli/report/*.c)

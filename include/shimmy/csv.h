@@ -67,6 +67,17 @@ void shm_format_double(char *buf, size_t len, double v);
  * "(0; inf)"), symbol, description, a row per parameter in the model's order. */
 shm_status shm_params_write_csv(const shm_params *ps, const char *path, shm_error *err);
 
+/* A parameter's valid range in interval notation, e.g. "(0; inf)", "[-90; 90]". */
+void shm_param_range_text(const shm_param_info *pi, char *buf, size_t n);
+
+/* The description of a model (`shimmy models --model NAME`): a comment with
+ * the model's name and description, then the columns kind (state,
+ * parameter, output, switching, nonlinearity), name, unit (display unit for
+ * a parameter, the input's unit for a nonlinearity), default (parameters),
+ * range (parameters), role (the role it plays, model.h shm_role, with "
+ * (sign -1)" where the model stores the negative), description. */
+shm_status shm_model_write_csv(const shm_model *m, const char *path, shm_error *err);
+
 /* Atomic output of any file: open a temporary sibling of `path` for writing
  * and later commit (rename) or discard it. A `path` that exists and is
  * neither a regular file nor a folder (/dev/null, a pipe, a terminal) is

@@ -10,13 +10,17 @@
  * Parameters reach the model as a flat array p[] in SI units (angles in rad),
  * in the order of `params`.  Display units (the units a user types, e.g. the
  * tyre-law angles in degrees) are converted by the params module with the
- * factor `to_si`.  Adding a model means writing one file in src/models/ and
- * one line in the registry (src/models/registry.c); every analysis then works
- * on it. */
+ * factor `to_si`.  A model is either built in (one file in src/models/ and
+ * one line in the registry, src/models/registry.c) or a plugin: a shared
+ * object of the user's own, built against this header alone and loaded at
+ * run time (shm_model_load, below; docs/writing-a-model.md). Every analysis
+ * works on either. */
 #ifndef SHIMMY_MODEL_H
 #define SHIMMY_MODEL_H
 
 #include <stddef.h>
+
+#include "shimmy/status.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -244,6 +248,64 @@ typedef struct shm_model {
    * published statements to validate against): NULL for none. */
   const struct shm_model_ext *ext;
 } shm_model;
+
+/* ---- Plugin models ------------------------------------------------------
+ * A plugin is a shared object that exports two symbols:
+ *
+ *   SHM_PLUGIN_EXPORT const int shm_plugin_abi = SHM_MODEL_ABI;
+ *   SHM_PLUGIN_EXPORT const shm_model *shm_plugin_model(void);
+ *
+ * shm_plugin_abi is the version of this header's descriptor and callback
+ * layout the plugin was compiled against; shimmy loads only its own.
+ * shm_plugin_model returns the descriptor, which (with everything it points
+ * to) must stay valid while the plugin is loaded. Built with e.g.
+ *   cc -shared -fPIC $(pkg-config --cflags shimmy) mygear.c -o mygear.so
+ * the plugin needs no shimmy library at link time: a model is its own
+ * equations (libm at most). */
+#define SHM_MODEL_ABI 1
+
+#define SHM_PLUGIN_ABI_SYMBOL "shm_plugin_abi"
+#define SHM_PLUGIN_MODEL_SYMBOL "shm_plugin_model"
+typedef const shm_model *(*shm_plugin_model_fn)(void);
+
+#if defined(__GNUC__)
+#define SHM_PLUGIN_EXPORT_ __attribute__((visibility("default")))
+#else
+#define SHM_PLUGIN_EXPORT_
+#endif
+#ifdef __cplusplus
+#define SHM_PLUGIN_EXPORT extern "C" SHM_PLUGIN_EXPORT_
+#else
+#define SHM_PLUGIN_EXPORT SHM_PLUGIN_EXPORT_
+#endif
+
+/* Is a --model value a plugin's path rather than a built-in model's name:
+ * it contains a '/' or ends in ".so". */
+int shm_model_is_plugin_path(const char *name);
+
+/* Load the plugin at `path` (dlopen; a path without '/' is taken relative to
+ * the working folder, not searched for), check its ABI version and validate
+ * its descriptor (shm_model_validate). On success *model is the descriptor
+ * and *handle the loaded object, to pass to shm_model_unload once nothing
+ * uses the model any more. On failure SHM_EINVAL with a message naming the
+ * file: not a loadable shared object, no shm_plugin_abi or shm_plugin_model,
+ * another ABI version, or the validation's message. */
+shm_status shm_model_load(const char *path, const shm_model **model, void **handle,
+                          shm_error *err);
+void shm_model_unload(void *handle); /* NULL-safe */
+
+/* The checks every model passes before any analysis uses it (the built-in
+ * ones too): a name, at least one state, rhs; names of states, outputs and
+ * parameters present and unique (states and outputs share the CSV columns);
+ * parameters with a unit, a positive finite to_si, lo <= hi and the default
+ * in its range, derive() where a parameter is derived; the functions behind
+ * every count (output, switching and switch_names, nonlin and rhs_quasi,
+ * each nonlinearity's signal and law); taylor where taylor_switching is
+ * set; each role once, of a known kind, naming a variable of that kind,
+ * with sign +1 or -1. SHM_EINVAL with a message naming the model and the
+ * fault. Roles a command needs are checked by the command (it names the
+ * missing role). */
+shm_status shm_model_validate(const shm_model *m, shm_error *err);
 
 /* The registry. */
 size_t shm_model_count(void);

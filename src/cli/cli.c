@@ -34,7 +34,8 @@ int cli_report(const shm_error *err) {
 }
 
 static const cli_option common_options[] = {
-    {"model", 1, "NAME", "gear model (default somieski; 'shimmy models' lists them)", 0},
+    {"model", 1, "NAME", "gear model (default somieski; 'shimmy models' lists them), or a "
+     "plugin model's file, e.g. ./mygear.so (docs/writing-a-model.md)", 0},
     {"params", 1, "FILE", "INI parameter file: section [parameters], lines NAME = VALUE", 0},
     {"set", 1, "NAME=VALUE", "override one parameter, in the units 'shimmy params' shows", 1},
     {"out", 1, "FILE", "CSV output file (default: standard output)", 0},
@@ -120,6 +121,7 @@ int cli_parse(const cli_command *cmd, int argc, char **argv, cli_common *common,
       *help_requested = 1;
     } else if (is_common && strcmp(o->name, "model") == 0) {
       common->model_name = value;
+      common->model_given = 1;
     } else if (is_common && strcmp(o->name, "params") == 0) {
       common->params_file = value;
     } else if (is_common && strcmp(o->name, "set") == 0) {
@@ -192,16 +194,46 @@ int cli_get_long(const cli_args *args, const char *name, long def, long lo, long
   return CLI_OK;
 }
 
-int cli_load_params(const cli_common *common, shm_params **out) {
-  *out = NULL;
-  const shm_model *m = shm_model_find(common->model_name);
-  if (!m) {
-    fprintf(stderr, "shimmy: --model %s: unknown model (known:", common->model_name);
+int cli_find_model(const char *name, const shm_model **model) {
+  /* The plugins loaded so far (the report runs every command on one). */
+  static struct {
+    char path[1024];
+    const shm_model *model;
+  } loaded[8];
+  static size_t n_loaded;
+  *model = NULL;
+  if (!shm_model_is_plugin_path(name)) {
+    *model = shm_model_find(name);
+    if (*model)
+      return CLI_OK;
+    fprintf(stderr, "shimmy: --model %s: unknown model (known:", name);
     for (size_t i = 0; i < shm_model_count(); i++)
       fprintf(stderr, " %s", shm_model_at(i)->name);
-    fprintf(stderr, ")\n");
+    fprintf(stderr, "; or a plugin's file, e.g. ./mygear.so)\n");
     return CLI_USAGE;
   }
+  for (size_t i = 0; i < n_loaded; i++)
+    if (strcmp(loaded[i].path, name) == 0) {
+      *model = loaded[i].model;
+      return CLI_OK;
+    }
+  if (strlen(name) >= sizeof loaded[0].path || n_loaded == sizeof loaded / sizeof loaded[0])
+    return cli_error(CLI_USAGE, "--model %s: path too long, or too many plugins", name);
+  shm_error err;
+  void *handle;
+  if (shm_model_load(name, model, &handle, &err) != SHM_OK)
+    return cli_error(CLI_USAGE, "%s", err.msg);
+  snprintf(loaded[n_loaded].path, sizeof loaded[0].path, "%s", name);
+  loaded[n_loaded++].model = *model;
+  return CLI_OK; /* the handle stays loaded until the process ends */
+}
+
+int cli_load_params(const cli_common *common, shm_params **out) {
+  *out = NULL;
+  const shm_model *m;
+  const int rc = cli_find_model(common->model_name, &m);
+  if (rc != CLI_OK)
+    return rc;
   shm_params *ps = shm_params_create(m);
   if (!ps)
     return cli_error(CLI_FAIL, "out of memory");

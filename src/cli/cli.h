@@ -14,7 +14,9 @@ enum { CLI_OK = 0, CLI_FAIL = 1, CLI_USAGE = 2 };
 #define CLI_MAX_SETS 128
 #define CLI_MAX_SWEEPS 2
 typedef struct {
-  const char *model_name; /* --model, default "somieski" */
+  const char *model_name; /* --model, default "somieski": a built-in model's name or a
+                             plugin's path (shm_model_is_plugin_path) */
+  int model_given;        /* 1 if --model was on the command line */
   const char *params_file;
   const char *sets[CLI_MAX_SETS];
   size_t n_sets;
@@ -74,6 +76,11 @@ const char *cli_get(const cli_args *args, const char *name);
 int cli_get_double(const cli_args *args, const char *name, double def, double lo, double hi,
                    double *out);
 int cli_get_long(const cli_args *args, const char *name, long def, long lo, long hi, long *out);
+
+/* The model --model names: a built-in one, or a plugin loaded (once per
+ * path, and kept loaded until the process ends: parameter sets and results
+ * point into it). On error prints and returns CLI_USAGE. */
+int cli_find_model(const char *name, const shm_model **model);
 
 /* Resolve --model, --params, --set into a finished parameter set. On error
  * prints and returns the exit code (ps is then NULL). */

@@ -5,8 +5,7 @@
 
 #include "shimmy/csv.h"
 
-/* The valid range in interval notation, e.g. "(0; inf)", "[-90; 90]". */
-static void range_text(const shm_param_info *pi, char *buf, size_t n) {
+void shm_param_range_text(const shm_param_info *pi, char *buf, size_t n) {
   const char *lo = (pi->flags & SHM_PARAM_LO_OPEN) ? "(" : "[";
   const char *hi = (pi->flags & SHM_PARAM_HI_OPEN) ? ")" : "]";
   char a[32], b[32];
@@ -32,7 +31,7 @@ shm_status shm_params_write_csv(const shm_params *ps, const char *path, shm_erro
   for (size_t i = 0; i < m->n_params; i++) {
     const shm_param_info *pi = &m->params[i];
     char range[96];
-    range_text(pi, range, sizeof range);
+    shm_param_range_text(pi, range, sizeof range);
     shm_csv_str(csv, pi->name);
     shm_csv_num(csv, shm_param_to_display(m, i, ps->value[i]));
     shm_csv_str(csv, pi->unit);
