@@ -48,7 +48,7 @@ int main(int argc, char **argv) {
   }
   for (size_t i = 0; i < m->n_params; i++)
     p[i] = m->params[i].def * m->params[i].to_si;
-  m->derive(p, given);
+  m->derive(p, given, m->user);
   shm_ode_options opt;
   shm_ode_options_default(&opt);
   opt.rtol = 1e-8;

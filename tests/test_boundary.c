@@ -36,7 +36,9 @@ static double tp_mu1(double x, double y) {
 static double tp_mu2(const double *p) {
   return p[TP_Y] - 1.8 - 0.4 * sin(2 * p[TP_X]) + p[TP_S];
 }
-static int tp_rhs(double t, const double *x, double *dx, const double *p, unsigned mode) {
+static int tp_rhs(double t, const double *x, double *dx, const double *p, unsigned mode,
+                  void *user) {
+  (void)user;
   (void)t;
   (void)mode;
   const double m1 = tp_mu1(p[TP_X], p[TP_Y]), w1 = 3 + 0.5 * p[TP_X];

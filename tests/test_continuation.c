@@ -19,7 +19,9 @@ static const shm_param_info hn_params[] = {
     {"b", "b", "-", 1, 0.5, -HUGE_VAL, HUGE_VAL, 0, ""},
     {"c", "c", "1/s", 1, 1.3, -HUGE_VAL, HUGE_VAL, 0, ""},
 };
-static int hn_rhs(double t, const double *x, double *dx, const double *p, unsigned mode) {
+static int hn_rhs(double t, const double *x, double *dx, const double *p, unsigned mode,
+                  void *user) {
+  (void)user;
   (void)t;
   (void)mode;
   const double r2 = x[0] * x[0] + x[1] * x[1];
@@ -130,7 +132,9 @@ static const shm_param_info ba_params[] = {
     {"omega", "omega", "rad/s", 1, 2.385, -HUGE_VAL, HUGE_VAL, 0, ""},
     {"c", "c", "1/s", 1, 0.7, -HUGE_VAL, HUGE_VAL, 0, ""},
 };
-static int ba_rhs(double t, const double *x, double *dx, const double *p, unsigned mode) {
+static int ba_rhs(double t, const double *x, double *dx, const double *p, unsigned mode,
+                  void *user) {
+  (void)user;
   (void)t;
   (void)mode;
   const double r2 = x[0] * x[0] + x[1] * x[1];

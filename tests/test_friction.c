@@ -194,10 +194,10 @@ static void test_stick(void) {
 }
 
 /* ---- 3. Md = 0: the model without friction, bit for bit ----------------- */
-static void plain_switching(double t, const double *x, const double *p, unsigned mode,
-                            double *g) {
+static void plain_switching(double t, const double *x, const double *p, unsigned mode, double *g,
+                            void *user) {
   double g6[6];
-  shm_model_somieski.switching(t, x, p, mode, g6);
+  shm_model_somieski.switching(t, x, p, mode, g6, user);
   memcpy(g, g6, 4 * sizeof *g);
 }
 
@@ -206,9 +206,9 @@ static void test_md_zero(void) {
   const double *p = ps->value;
   CHECK(p[SHM_SOM_MD] == 0.0);
   double x[3] = {0.2, -31.4, 0.01}, g[6];
-  CHECK(M->mode_at(0.0, x, p, 0u, (size_t)-1) == SHM_SOM_FREE);
-  CHECK(M->mode_at(0.0, x, p, 0u, 4) == SHM_SOM_FREE);
-  M->switching(0.0, x, p, 0u, g);
+  CHECK(M->mode_at(0.0, x, p, 0u, (size_t)-1, M->user) == SHM_SOM_FREE);
+  CHECK(M->mode_at(0.0, x, p, 0u, 4, M->user) == SHM_SOM_FREE);
+  M->switching(0.0, x, p, 0u, g, M->user);
   CHECK(g[4] == 1.0 && g[5] == 1.0);
   shm_model plain = *M; /* the model as before: four kinks, no modes */
   plain.n_switch = 4;

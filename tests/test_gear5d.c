@@ -32,8 +32,8 @@ static void test_rhs(const shm_model *m, const double *p) {
                                   {0.23239081505172346, 27628.26452660058, 0.0}};
   for (int c = 0; c < 2; c++) {
     double f[5], y[3];
-    CHECK_STATUS(m->rhs(0.0, x[c], f, p, 0), 0);
-    m->output(0.0, x[c], p, 0, y);
+    CHECK_STATUS(m->rhs(0.0, x[c], f, p, 0, m->user), 0);
+    m->output(0.0, x[c], p, 0, y, m->user);
     for (int i = 0; i < 5; i++)
       CHECK_CLOSE(f[i], fx[c][i], 1e-12, 1e-12);
     for (int i = 0; i < 3; i++)
@@ -42,7 +42,7 @@ static void test_rhs(const shm_model *m, const double *p) {
   /* The origin is an equilibrium for every rake angle. */
   double x0[5], f0[5];
   CHECK_STATUS(shm_model_equilibrium(m, p, x0), 0);
-  m->rhs(0.0, x0, f0, p, 0);
+  m->rhs(0.0, x0, f0, p, 0, m->user);
   for (int i = 0; i < 5; i++)
     CHECK_CLOSE(f0[i], 0.0, 0, 0);
 }
@@ -179,9 +179,9 @@ static void test_tyre_and_switching(const shm_model *m, const double *p) {
   for (int s = 0; s < 2; s++) {
     const double x[5] = {0, 0, 0, 0, (s ? -1 : 1) * 0.3 * tan(ag)};
     double g[2], y[3];
-    m->switching(0, x, p, 0, g);
+    m->switching(0, x, p, 0, g, m->user);
     CHECK_CLOSE(g[s], 0.0, 0, 1e-15);
-    m->output(0, x, p, 0, y);
+    m->output(0, x, p, 0, y, m->user);
     CHECK_CLOSE(fabs(y[0]), ag, 1e-14, 0);
   }
   /* The sine arch: peak -cMa alpha_g/pi at alpha_g/2, continuous at alpha_g. */
@@ -228,8 +228,8 @@ static void test_describing_functions(const shm_model *m, const double *p) {
     const double h = 1e-6;
     xp[j] = h;
     xm[j] = -h;
-    m->rhs_quasi(0, xp, fp, p, gain);
-    m->rhs_quasi(0, xm, fm, p, gain);
+    m->rhs_quasi(0, xp, fp, p, gain, m->user);
+    m->rhs_quasi(0, xm, fm, p, gain, m->user);
     for (int i = 0; i < 5; i++)
       CHECK_CLOSE((fp[i] - fm[i]) / (2 * h), J[i * 5 + j], 1e-7, 1e-6);
   }

@@ -64,14 +64,14 @@ static void test_static(void) {
     }
     /* It is an equilibrium of f(0, x): every derivative vanishes. */
     double dx[N];
-    CHECK(M->rhs(0.0, x, dx, p, 0) == 0);
+    CHECK(M->rhs(0.0, x, dx, p, 0, M->user) == 0);
     double worst = 0;
     for (size_t i = 0; i < N; i++)
       worst = fmax(worst, fabs(dx[i]));
     CHECK_CLOSE(worst, 0.0, 0, 1e-9);
     /* The tyres carry the weight: outputs Fz_L + Fz_R. */
     double y[SHM_LND_NOUTPUTS];
-    M->output(0.0, x, p, 0, y);
+    M->output(0.0, x, p, 0, y, M->user);
     CHECK_CLOSE(y[SHM_LND_OUT_FZ_L] + y[SHM_LND_OUT_FZ_R], W + mu * g, 1e-12, 0);
     CHECK_CLOSE(y[SHM_LND_OUT_F_STRUT], W, 1e-10, 0);
     shm_params_destroy(ps);
@@ -179,7 +179,7 @@ static void test_energy(void) {
   CHECK_CLOSE(e.worst, 0.0, 0, 1e-6 * fabs(e.e0));
   /* The model's own E_mech output agrees with the formula here. */
   double y[SHM_LND_NOUTPUTS];
-  M->output(0.0, x0, ps->value, 0, y);
+  M->output(0.0, x0, ps->value, 0, y, M->user);
   CHECK_CLOSE(y[SHM_LND_OUT_ENERGY], energy(x0), 1e-12, 0);
   shm_params_destroy(ps);
 }
@@ -267,7 +267,7 @@ static void test_lift_off(void) {
   CHECK_STATUS(st, SHM_EEVENT);
   CHECK_CLOSE(ev.t, t_off, 1e-6, 0);
   double y[SHM_LND_NOUTPUTS];
-  M->output(ev.t, x, ps->value, 0, y);
+  M->output(ev.t, x, ps->value, 0, y, M->user);
   CHECK_CLOSE(y[SHM_LND_OUT_FZ_L], 0.0, 0, 1e-3); /* no force left at lift-off */
   /* The switching surfaces contact_L/R stopped the integrator there. */
   shm_ode_stats stats;
@@ -275,7 +275,7 @@ static void test_lift_off(void) {
   CHECK(stats.switches >= 2);
   /* In the air the tyres carry nothing. */
   CHECK_STATUS(shm_ode_advance(ode, t_off + 0.01, x, &ev), SHM_OK);
-  M->output(t_off + 0.01, x, ps->value, 0, y);
+  M->output(t_off + 0.01, x, ps->value, 0, y, M->user);
   CHECK(y[SHM_LND_OUT_FZ_L] == 0.0 && y[SHM_LND_OUT_FZ_R] == 0.0);
   CHECK(y[SHM_LND_OUT_DELTA_L] < 0.0);
   shm_ode_destroy(ode);
@@ -352,7 +352,7 @@ static void test_speed(void) {
   CHECK(shm_model_equilibrium(M, ps->value, x) == 0);
   const double t[3] = {0.0, 1.0, 30.0}, want[3] = {50.0, 48.0, 5.0};
   for (int i = 0; i < 3; i++) {
-    M->output(t[i], x, ps->value, 0, y);
+    M->output(t[i], x, ps->value, 0, y, M->user);
     CHECK_CLOSE(y[SHM_LND_OUT_V], want[i], 1e-15, 0);
   }
   shm_params_destroy(ps);

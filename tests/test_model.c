@@ -27,8 +27,8 @@ static void test_rhs(const shm_model *m, const double *p) {
        0.23239081505172346, 15707.963267948966, 0.0}};
   for (int c = 0; c < 3; c++) {
     double f[3], y[3];
-    CHECK_STATUS(m->rhs(0.0, cases[c], f, p, 0), 0);
-    m->output(0.0, cases[c], p, 0, y);
+    CHECK_STATUS(m->rhs(0.0, cases[c], f, p, 0, m->user), 0);
+    m->output(0.0, cases[c], p, 0, y, m->user);
     for (int i = 0; i < 3; i++) {
       CHECK_CLOSE(f[i], cases[c][3 + i], 1e-13, 1e-12);
       CHECK_CLOSE(y[i], cases[c][6 + i], 1e-13, 1e-12);
@@ -99,10 +99,10 @@ static void test_switching(const shm_model *m, const double *p) {
   for (int s = 0; s < 4; s++) {
     const double x[3] = {0, 0, 0.3 * tan(lim[s] * M_PI / 180)};
     double g[8]; /* the model writes n_switch (6) values; the first four are the kinks */
-    m->switching(0, x, p, 0, g);
+    m->switching(0, x, p, 0, g, m->user);
     CHECK_CLOSE(g[s], 0.0, 0, 1e-15);
     double y[3];
-    m->output(0, x, p, 0, y);
+    m->output(0, x, p, 0, y, m->user);
     CHECK_CLOSE(fabs(y[0]), fabs(lim[s]) * M_PI / 180, 1e-14, 0);
   }
   /* The tyre laws are continuous at their kinks. */

@@ -367,7 +367,7 @@ static void somieski_params(double *p) {
   unsigned char given[SHM_SOM_NPARAMS] = {0};
   for (size_t i = 0; i < m->n_params; i++)
     p[i] = m->params[i].def * m->params[i].to_si;
-  m->derive(p, given);
+  m->derive(p, given, m->user);
 }
 
 typedef struct {

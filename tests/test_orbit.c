@@ -21,7 +21,9 @@ static const shm_param_info hn_params[] = {
     {"b", "b", "-", 1, 0.5, -HUGE_VAL, HUGE_VAL, 0, ""},
     {"c", "c", "1/s", 1, 1.3, -HUGE_VAL, HUGE_VAL, 0, ""},
 };
-static int hn_rhs(double t, const double *x, double *dx, const double *p, unsigned mode) {
+static int hn_rhs(double t, const double *x, double *dx, const double *p, unsigned mode,
+                  void *user) {
+  (void)user;
   (void)t;
   (void)mode;
   const double r2 = x[0] * x[0] + x[1] * x[1];
@@ -31,7 +33,9 @@ static int hn_rhs(double t, const double *x, double *dx, const double *p, unsign
   dx[2] = -p[HN_C] * x[2];
   return 0;
 }
-static void hn_output(double t, const double *x, const double *p, unsigned mode, double *y) {
+static void hn_output(double t, const double *x, const double *p, unsigned mode, double *y,
+                      void *user) {
+  (void)user;
   (void)t;
   (void)p;
   (void)mode;
@@ -45,14 +49,18 @@ static const shm_model test_hopf = {
 /* ---- test-vdp: x'' - mu (1 - x^2) x' + x = 0 ----------------------------- */
 static const shm_var_info vdp_states[] = {{"x", "-", ""}, {"v", "-", ""}};
 static const shm_param_info vdp_params[] = {{"mu", "mu", "-", 1, 1, -HUGE_VAL, HUGE_VAL, 0, ""}};
-static int vdp_rhs(double t, const double *x, double *dx, const double *p, unsigned mode) {
+static int vdp_rhs(double t, const double *x, double *dx, const double *p, unsigned mode,
+                   void *user) {
+  (void)user;
   (void)t;
   (void)mode;
   dx[0] = x[1];
   dx[1] = p[0] * (1 - x[0] * x[0]) * x[1] - x[0];
   return 0;
 }
-static int vdp_jac(double t, const double *x, double *J, const double *p, unsigned mode) {
+static int vdp_jac(double t, const double *x, double *J, const double *p, unsigned mode,
+                   void *user) {
+  (void)user;
   (void)t;
   (void)mode;
   J[0] = 0;
@@ -101,7 +109,7 @@ static void test_hopf_normal_form(void) {
   CHECK_STATUS(shm_orbit_shoot(&test_hopf, p, xg, 1.2 * T, &opt, &orb, &err), SHM_OK);
   CHECK_CLOSE(orb.T, T, 1e-9, 0);
   double f0[3];
-  hn_rhs(0, orb.x0, f0, p, 0);
+  hn_rhs(0, orb.x0, f0, p, 0, NULL);
   CHECK_CLOSE(f0[1], 0.0, 0, 1e-9);
 
   /* mu < 0: only the equilibrium; Newton must say so. */
@@ -194,7 +202,7 @@ static void psi_events(double t, const double *x, double *g, void *user) {
   ev_ctx *c = user;
   double dx[3];
   (void)t;
-  shm_model_somieski.rhs(0, x, dx, c->p, 0);
+  shm_model_somieski.rhs(0, x, dx, c->p, 0, shm_model_somieski.user);
   g[0] = x[1];  /* psi extremum */
   g[1] = dx[2]; /* y1 (so alpha) extremum */
 }

@@ -17,7 +17,9 @@ static const shm_param_info hopf_params[] = {
 /* the roles that settle's defaults look for: the section state, the output */
 static const shm_role_binding hopf_roles[] = {{SHM_ROLE_TORSION_ANGLE, "x", 1},
                                               {SHM_ROLE_SLIP_ANGLE, "alpha", 1}};
-static int hopf_rhs(double t, const double *x, double *f, const double *p, unsigned mode) {
+static int hopf_rhs(double t, const double *x, double *f, const double *p, unsigned mode,
+                    void *user) {
+  (void)user;
   (void)t;
   (void)mode;
   const double r2 = x[0] * x[0] + x[1] * x[1];
@@ -25,7 +27,9 @@ static int hopf_rhs(double t, const double *x, double *f, const double *p, unsig
   f[1] = p[P_W] * x[0] + p[P_MU] * x[1] - x[1] * r2;
   return 0;
 }
-static void hopf_out(double t, const double *x, const double *p, unsigned mode, double *y) {
+static void hopf_out(double t, const double *x, const double *p, unsigned mode, double *y,
+                     void *user) {
+  (void)user;
   (void)t;
   (void)p;
   (void)mode;

@@ -251,40 +251,49 @@ enum { TOY_X, TOY_V };
 static const shm_var_info toy_states[] = {{"x", "m", "position"}, {"v", "m/s", "velocity"}};
 static const shm_param_info toy_params[] = {
     {"zeta", "zeta", "-", 1, 0.1, 0, HUGE_VAL, 0, "damping ratio"}};
-static double toy_v(const double *x, const double *p) {
+static double toy_v(const double *x, const double *p, void *user) {
+  (void)user;
   (void)p;
   return x[TOY_V];
 }
-static double toy_x(const double *x, const double *p) {
+static double toy_x(const double *x, const double *p, void *user) {
+  (void)user;
   (void)p;
   return x[TOY_X];
 }
-static double toy_dz(double u, const double *p) {
+static double toy_dz(double u, const double *p, void *user) {
+  (void)user;
   (void)p;
   return fabs(u) <= 0.3 ? 0.0 : -0.5 * (u - copysign(0.3, u));
 }
-static double toy_sat(double u, const double *p) {
+static double toy_sat(double u, const double *p, void *user) {
+  (void)user;
   (void)p;
   return fmin(fmax(u, -0.5), 0.5);
 }
-static size_t toy_k1(const double *p, double *u) {
+static size_t toy_k1(const double *p, double *u, void *user) {
+  (void)user;
   (void)p;
   u[0] = 0.3;
   return 1;
 }
-static size_t toy_k2(const double *p, double *u) {
+static size_t toy_k2(const double *p, double *u, void *user) {
+  (void)user;
   (void)p;
   u[0] = 0.5;
   return 1;
 }
-static int toy_rhs(double t, const double *x, double *dx, const double *p, unsigned mode) {
+static int toy_rhs(double t, const double *x, double *dx, const double *p, unsigned mode,
+                   void *user) {
   (void)t;
   (void)mode;
   dx[TOY_X] = x[TOY_V];
-  dx[TOY_V] = -toy_sat(x[TOY_X], p) - 2 * p[0] * x[TOY_V] - toy_dz(x[TOY_V], p);
+  dx[TOY_V] = -toy_sat(x[TOY_X], p, user) - 2 * p[0] * x[TOY_V] - toy_dz(x[TOY_V], p, user);
   return 0;
 }
-static int toy_quasi(double t, const double *x, double *dx, const double *p, const double *g) {
+static int toy_quasi(double t, const double *x, double *dx, const double *p, const double *g,
+                     void *user) {
+  (void)user;
   (void)t;
   dx[TOY_X] = x[TOY_V];
   dx[TOY_V] = -g[1] * x[TOY_X] - 2 * p[0] * x[TOY_V] - g[0] * x[TOY_V];

@@ -83,7 +83,7 @@ static void somieski_defaults(double *p) {
   unsigned char given[SHM_SOM_NPARAMS] = {0};
   for (size_t i = 0; i < m->n_params; i++)
     p[i] = m->params[i].def * m->params[i].to_si;
-  m->derive(p, given);
+  m->derive(p, given, m->user);
 }
 
 static int keep_last(double t, const double *x, const double *y, void *u) {
@@ -98,9 +98,9 @@ static void check_state(const double *p, const double *x, unsigned mode, const c
   const shm_model *m = &shm_model_somieski;
   const size_t order = 20;
   double c[(order + 1) * 3], f[3], J[9];
-  CHECK(m->taylor(0, x, p, mode, order, c, NULL) == 0);
-  m->rhs(0, x, f, p, mode);
-  m->jacobian(0, x, J, p, mode);
+  CHECK(m->taylor(0, x, p, mode, order, c, NULL, m->user) == 0);
+  m->rhs(0, x, f, p, mode, m->user);
+  m->jacobian(0, x, J, p, mode, m->user);
   for (int i = 0; i < 3; i++) {
     CHECK_CLOSE(c[i], x[i], 0, 0);
     CHECK_CLOSE(c[3 + i], f[i], 1e-14, 1e-12);
@@ -132,9 +132,9 @@ static void check_state(const double *p, const double *x, unsigned mode, const c
    * functions themselves, at the summed state; the same signs as the
    * switching functions */
   double c2[(order + 1) * 3], gc[6 * (order + 1)], g[6], want[6];
-  CHECK(m->taylor(0, x, p, mode, order, c2, gc) == 0);
+  CHECK(m->taylor(0, x, p, mode, order, c2, gc, m->user) == 0);
   CHECK(memcmp(c, c2, sizeof c) == 0);
-  m->switching(h, xs, p, mode, g);
+  m->switching(h, xs, p, mode, g, m->user);
   const double sg = p[SHM_SOM_SIGMA];
   want[0] = xs[2] - sg * tan(p[SHM_SOM_DELTA]);
   want[1] = xs[2] + sg * tan(p[SHM_SOM_DELTA]);

@@ -95,7 +95,8 @@ static const shm_param_info params[] = {
 static const char *const switch_names[] = {"alpha=+delta",   "alpha=-delta", "alpha=+alpha_g",
                                            "alpha=-alpha_g", "psi=+beta",    "psi=-beta"};
 
-static void derive(double *p, const unsigned char *given) {
+static void derive(double *p, const unsigned char *given, void *user) {
+  (void)user;
   if (!given[KAPPA])
     p[KAPPA] = -0.15 * p[A] * p[A] * p[CFA] * p[FZ];
 }
@@ -118,9 +119,11 @@ static double spring(const double *p, double psi) {
   return p[C] * (psi - fmax(-p[BETA], fmin(psi, p[BETA])));
 }
 
-static int rhs(double t, const double *x, double *dx, const double *p, unsigned mode) {
+static int rhs(double t, const double *x, double *dx, const double *p, unsigned mode,
+               void *user) {
   (void)t;
   (void)mode;
+  (void)user;
   const double alpha = atan(x[Y1] / p[SIGMA]);
   const double Fy = p[FZ] * side_force(p, alpha);
   const double Mz = p[FZ] * aligning_moment(p, alpha);
@@ -132,9 +135,11 @@ static int rhs(double t, const double *x, double *dx, const double *p, unsigned 
 }
 
 /* On a kink the inner branch (inside the freeplay: no stiffness). */
-static int jacobian(double t, const double *x, double *J, const double *p, unsigned mode) {
+static int jacobian(double t, const double *x, double *J, const double *p, unsigned mode,
+                    void *user) {
   (void)t;
   (void)mode;
+  (void)user;
   const double sigma = p[SIGMA], Fz = p[FZ], ag = p[ALPHA_G];
   const double r = x[Y1] / sigma, alpha = atan(r);
   const double dalpha = 1.0 / (sigma * (1.0 + r * r));
@@ -153,18 +158,22 @@ static int jacobian(double t, const double *x, double *J, const double *p, unsig
   return 0;
 }
 
-static void output(double t, const double *x, const double *p, unsigned mode, double *y) {
+static void output(double t, const double *x, const double *p, unsigned mode, double *y,
+                   void *user) {
   (void)t;
   (void)mode;
+  (void)user;
   const double alpha = atan(x[Y1] / p[SIGMA]);
   y[0] = alpha;
   y[1] = p[FZ] * side_force(p, alpha);
   y[2] = p[FZ] * aligning_moment(p, alpha);
 }
 
-static void switching(double t, const double *x, const double *p, unsigned mode, double *g) {
+static void switching(double t, const double *x, const double *p, unsigned mode, double *g,
+                      void *user) {
   (void)t;
   (void)mode;
+  (void)user;
   const double ytd = p[SIGMA] * tan(p[DELTA]), ytg = p[SIGMA] * tan(p[ALPHA_G]);
   g[0] = x[Y1] - ytd;
   g[1] = x[Y1] + ytd;
@@ -176,36 +185,45 @@ static void switching(double t, const double *x, const double *p, unsigned mode,
 
 /* The nonlinearities: the spring of psi first (the harmonic balance's
  * amplitude A is then that of psi), Mz/Fz and Fy/Fz of the slip angle. */
-static double slip_angle(const double *x, const double *p) {
+static double slip_angle(const double *x, const double *p, void *user) {
+  (void)user;
   return atan(x[Y1] / p[SIGMA]);
 }
-static double torsion(const double *x, const double *p) {
+static double torsion(const double *x, const double *p, void *user) {
   (void)p;
+  (void)user;
   return x[PSI];
 }
-static double mz_law(double u, const double *p) {
+static double mz_law(double u, const double *p, void *user) {
+  (void)user;
   return aligning_moment(p, u);
 }
-static double fy_law(double u, const double *p) {
+static double fy_law(double u, const double *p, void *user) {
+  (void)user;
   return side_force(p, u);
 }
-static double spring_law(double u, const double *p) {
+static double spring_law(double u, const double *p, void *user) {
+  (void)user;
   return spring(p, u);
 }
-static size_t mz_kinks(const double *p, double *u) {
+static size_t mz_kinks(const double *p, double *u, void *user) {
+  (void)user;
   u[0] = p[ALPHA_G];
   return 1;
 }
-static size_t fy_kinks(const double *p, double *u) {
+static size_t fy_kinks(const double *p, double *u, void *user) {
+  (void)user;
   u[0] = p[DELTA];
   return 1;
 }
-static size_t spring_kinks(const double *p, double *u) {
+static size_t spring_kinks(const double *p, double *u, void *user) {
+  (void)user;
   u[0] = p[BETA];
   return p[BETA] > 0.0;
 }
 /* The dead zone's describing function (header comment). */
-static double spring_df(double amp, const double *p) {
+static double spring_df(double amp, const double *p, void *user) {
+  (void)user;
   const double beta = p[BETA];
   if (beta == 0.0)
     return p[C];
@@ -225,8 +243,10 @@ static const shm_nonlinearity nonlin[] = {
 };
 
 /* f with M_c = gain[0] psi, Mz = Fz gain[1] alpha, Fy = Fz gain[2] alpha. */
-static int rhs_quasi(double t, const double *x, double *dx, const double *p, const double *gain) {
+static int rhs_quasi(double t, const double *x, double *dx, const double *p, const double *gain,
+                     void *user) {
   (void)t;
+  (void)user;
   const double alpha = atan(x[Y1] / p[SIGMA]);
   const double M = gain[0] * x[PSI] + (p[K] + p[KAPPA] / p[V]) * x[PSI_DOT] +
                    p[FZ] * (gain[1] - p[E] * gain[2]) * alpha;

@@ -92,7 +92,8 @@ static const char *const switch_names[] = {
     "alpha=+delta",   "alpha=-delta", "alpha=+alpha_g", "alpha=-alpha_g",
     "friction: psi_dot=0 (slip), M_other=+Md (stick)", "friction: M_other=-Md (stick)"};
 
-static void derive(double *p, const unsigned char *given) {
+static void derive(double *p, const unsigned char *given, void *user) {
+  (void)user;
   if (!given[KAPPA])
     p[KAPPA] = -0.15 * p[A] * p[A] * p[CFA] * p[FZ];
 }
@@ -132,8 +133,10 @@ static double friction_moment(const double *p, const double *x, unsigned mode) {
   }
 }
 
-static int rhs(double t, const double *x, double *dx, const double *p, unsigned mode) {
+static int rhs(double t, const double *x, double *dx, const double *p, unsigned mode,
+               void *user) {
   (void)t;
+  (void)user;
   if (mode == STICK) { /* psi_dot = 0 held */
     dx[PSI] = 0.0;
     dx[PSI_DOT] = 0.0;
@@ -151,8 +154,10 @@ static int rhs(double t, const double *x, double *dx, const double *p, unsigned 
 
 /* Row-major J[i*3 + j] = df_i/dx_j; on a kink the inner (|alpha| <= limit)
  * branch. */
-static int jacobian(double t, const double *x, double *J, const double *p, unsigned mode) {
+static int jacobian(double t, const double *x, double *J, const double *p, unsigned mode,
+                    void *user) {
   (void)t;
+  (void)user;
   if (mode == STICK) {
     for (int i = 0; i < 9; i++)
       J[i] = 0.0;
@@ -177,17 +182,21 @@ static int jacobian(double t, const double *x, double *J, const double *p, unsig
   return 0;
 }
 
-static void output(double t, const double *x, const double *p, unsigned mode, double *y) {
+static void output(double t, const double *x, const double *p, unsigned mode, double *y,
+                   void *user) {
   (void)t;
   (void)mode;
+  (void)user;
   const double alpha = atan(x[Y1] / p[SIGMA]);
   y[0] = alpha;
   y[1] = p[FZ] * side_force(p, alpha);
   y[2] = p[FZ] * aligning_moment(p, alpha);
 }
 
-static void switching(double t, const double *x, const double *p, unsigned mode, double *g) {
+static void switching(double t, const double *x, const double *p, unsigned mode, double *g,
+                      void *user) {
   (void)t;
+  (void)user;
   const double ytd = p[SIGMA] * tan(p[DELTA]), ytg = p[SIGMA] * tan(p[ALPHA_G]);
   g[0] = x[Y1] - ytd;
   g[1] = x[Y1] + ytd;
@@ -215,8 +224,10 @@ static unsigned mode_at_rest(const double *p, double *x) {
 }
 
 /* The mode after surface `which` (or at the start, which = (size_t)-1). */
-static unsigned mode_at(double t, double *x, const double *p, unsigned mode, size_t which) {
+static unsigned mode_at(double t, double *x, const double *p, unsigned mode, size_t which,
+                        void *user) {
   (void)t;
+  (void)user;
   if (p[MD] == 0.0)
     return FREE;
   if (which == (size_t)-1)
@@ -232,33 +243,41 @@ static unsigned mode_at(double t, double *x, const double *p, unsigned mode, siz
 
 /* The nonlinearities of the describing-function analysis: Mz/Fz and Fy/Fz
  * of the slip angle, and the friction moment of the yaw rate (a relay). */
-static double slip_angle(const double *x, const double *p) {
+static double slip_angle(const double *x, const double *p, void *user) {
+  (void)user;
   return atan(x[Y1] / p[SIGMA]);
 }
-static double yaw_rate(const double *x, const double *p) {
+static double yaw_rate(const double *x, const double *p, void *user) {
   (void)p;
+  (void)user;
   return x[PSI_DOT];
 }
-static double mz_law(double u, const double *p) {
+static double mz_law(double u, const double *p, void *user) {
+  (void)user;
   return aligning_moment(p, u);
 }
-static double fy_law(double u, const double *p) {
+static double fy_law(double u, const double *p, void *user) {
+  (void)user;
   return side_force(p, u);
 }
-static double friction_law(double u, const double *p) {
+static double friction_law(double u, const double *p, void *user) {
+  (void)user;
   return u > 0.0 ? -p[MD] : u < 0.0 ? p[MD] : 0.0;
 }
-static size_t mz_kinks(const double *p, double *u) {
+static size_t mz_kinks(const double *p, double *u, void *user) {
+  (void)user;
   u[0] = p[ALPHA_G];
   return 1;
 }
-static size_t fy_kinks(const double *p, double *u) {
+static size_t fy_kinks(const double *p, double *u, void *user) {
+  (void)user;
   u[0] = p[DELTA];
   return 1;
 }
 /* The relay's describing function, -4 Md/(pi A) (it has no finite slope to
  * project at A = 0). */
-static double friction_df(double A_, const double *p) {
+static double friction_df(double A_, const double *p, void *user) {
+  (void)user;
   return p[MD] == 0.0 ? 0.0 : -4.0 * p[MD] / (M_PI * A_);
 }
 
@@ -272,8 +291,10 @@ static const shm_nonlinearity nonlin[] = {
 };
 
 /* f with Mz = Fz gain[0] alpha, Fy = Fz gain[1] alpha, M5 = gain[2] psi_dot. */
-static int rhs_quasi(double t, const double *x, double *dx, const double *p, const double *gain) {
+static int rhs_quasi(double t, const double *x, double *dx, const double *p, const double *gain,
+                     void *user) {
   (void)t;
+  (void)user;
   const double alpha = atan(x[Y1] / p[SIGMA]);
   const double M = p[C] * x[PSI] + (p[K] + p[KAPPA] / p[V]) * x[PSI_DOT] +
                    p[FZ] * (gain[0] - p[E] * gain[1]) * alpha + gain[2] * x[PSI_DOT];

@@ -58,6 +58,13 @@ typedef struct {
  * x, p are inputs; `mode` is the discrete state (0 for smooth or kinked
  * models). Jacobians are row-major n x n: J[i*n + j] = df_i/dx_j.
  *
+ * Every callback gets, as its last argument, the descriptor's `user`
+ * pointer (shm_model.user; NULL for the built-in models): the model's own
+ * data, e.g. the object of a model written in another language behind a
+ * C trampoline. The analyses call the callbacks from many threads at once
+ * (sweeps run their points in parallel), so what `user` points to must be
+ * safe to read concurrently (or the model must lock it).
+ *
  * Mode 0 is a hybrid model's REFERENCE mode: its rhs must be defined at every
  * state, with the non-smooth terms evaluated from the state itself (for dry
  * friction -Md sign(psi_dot), sign(0) = 0). The linear analyses (eigenvalues,
@@ -65,12 +72,12 @@ typedef struct {
  * 0, so a term that is piecewise constant there (Coulomb friction) does not
  * enter them; simulation and the flow of orbit.h run in the modes mode_at
  * gives, and f at a state in its own mode is shm_model_rhs_at. */
-typedef int (*shm_rhs_fn)(double t, const double *x, double *dx, const double *p,
-                          unsigned mode);
-typedef int (*shm_jac_fn)(double t, const double *x, double *jac, const double *p,
-                          unsigned mode);
+typedef int (*shm_rhs_fn)(double t, const double *x, double *dx, const double *p, unsigned mode,
+                          void *user);
+typedef int (*shm_jac_fn)(double t, const double *x, double *jac, const double *p, unsigned mode,
+                          void *user);
 typedef int (*shm_taylor_fn)(double t, const double *x, const double *p, unsigned mode,
-                             size_t order, double *c, double *gc);
+                             size_t order, double *c, double *gc, void *user);
 
 /* The most kinks a static law may list (shm_nonlinearity.kinks). */
 #define SHM_NL_MAX_KINKS 8
@@ -86,16 +93,17 @@ typedef struct {
                              with the same input share its amplitude */
   const char *input_unit; /* e.g. "rad" */
   const char *description;
-  /* The input signal u(x; p), p in SI. */
-  double (*signal)(const double *x, const double *p);
+  /* The input signal u(x; p), p in SI. (`user`: shm_model.user, as for
+   * every callback.) */
+  double (*signal)(const double *x, const double *p, void *user);
   /* The static law f(u; p) in the units the quasi-linear rhs multiplies. */
-  double (*law)(double u, const double *p);
+  double (*law)(double u, const double *p, void *user);
   /* The points u > 0 where f has a kink or a jump, into u[SHM_NL_MAX_KINKS];
    * returns their number. NULL: f is smooth. */
-  size_t (*kinks)(const double *p, double *u);
+  size_t (*kinks)(const double *p, double *u, void *user);
   /* Closed-form describing function N(A; p), A >= 0. NULL: numerical
    * projection of `law` split at its kinks. */
-  double (*describing)(double A, const double *p);
+  double (*describing)(double A, const double *p, void *user);
   /* The largest input amplitude at which a limit cycle is looked for by
    * default (input units), e.g. 1.5 rad for a slip angle (< pi/2). */
   double amp_max;
@@ -109,7 +117,7 @@ typedef struct {
  * replaced by gain[j] * u_j(x) (gain[n_nonlin], in the law's units per input
  * unit). Same return convention as shm_rhs_fn. */
 typedef int (*shm_quasi_rhs_fn)(double t, const double *x, double *dx, const double *p,
-                                const double *gain);
+                                const double *gain, void *user);
 
 /* Roles: what a parameter, a state or an output means to the analyses, so
  * that no analysis, command or report section has to know a model's names.
@@ -173,12 +181,12 @@ typedef struct shm_model {
 
   /* Fill derived parameters (flag SHM_PARAM_DERIVED) whose given[i] is 0,
    * from the others; p in SI. NULL if the model has none. */
-  void (*derive)(double *p, const unsigned char *given);
+  void (*derive)(double *p, const unsigned char *given, void *user);
 
   /* Physical consistency beyond per-parameter ranges (p in SI, derived values
    * filled). Return 0 if consistent, else nonzero with a message naming the
    * parameters at fault. NULL: no extra checks. */
-  int (*check)(const double *p, char *msg, size_t msg_len);
+  int (*check)(const double *p, char *msg, size_t msg_len, void *user);
 
   /* Time: rhs, output and switching receive t, so a model may make its
    * operating point depend on time (e.g. `landing`: the speed V(t) falling
@@ -190,23 +198,25 @@ typedef struct shm_model {
   shm_jac_fn jacobian; /* NULL: finite differences */
 
   /* Named outputs y[n_outputs] at a state (e.g. alpha, Fy, Mz). */
-  void (*output)(double t, const double *x, const double *p, unsigned mode, double *y);
+  void (*output)(double t, const double *x, const double *p, unsigned mode, double *y, void *user);
 
   /* Switching surfaces g[n_switch] (zero on the surface), with names. */
   size_t n_switch;
   const char *const *switch_names;
-  void (*switching)(double t, const double *x, const double *p, unsigned mode, double *g);
+  void (*switching)(double t, const double *x, const double *p, unsigned mode, double *g,
+                    void *user);
 
   /* Hybrid models: the mode to continue in after reaching surface `which`
    * (or at the start, which == (size_t)-1), given the state there. It may
    * project x onto the new mode's constraint (e.g. psi_dot = 0 when sticking).
    * NULL: the mode is always 0. */
-  unsigned (*mode_at)(double t, double *x, const double *p, unsigned mode, size_t which);
+  unsigned (*mode_at)(double t, double *x, const double *p, unsigned mode, size_t which,
+                      void *user);
 
   /* The equilibrium whose stability the linear analyses study (x in SI):
    * f(0, x) = 0, e.g. the static stroke and tyre deflections under load.
    * Return 0 on success. NULL: the origin. */
-  int (*equilibrium)(const double *p, double *x);
+  int (*equilibrium)(const double *p, double *x, void *user);
 
   /* The start of a simulation when the user names no state (x in SI): a
    * scenario the parameters describe, e.g. `landing`'s touchdown (tyres
@@ -214,7 +224,7 @@ typedef struct shm_model {
    * (simulate --init) override it. Return 0 on success. NULL: the origin.
    * Analyses that study the equilibrium (limit-cycle, df --compare-sim)
    * start from the equilibrium plus offsets instead. */
-  int (*initial)(const double *p, double *x);
+  int (*initial)(const double *p, double *x, void *user);
 
   /* Static nonlinearities, for describing-function analyses (df.h): the
    * list, and the right-hand side with each replaced by a gain. n_nonlin = 0
@@ -247,6 +257,10 @@ typedef struct shm_model {
   /* Optional extras only this model has (closed forms, its block diagram,
    * published statements to validate against): NULL for none. */
   const struct shm_model_ext *ext;
+
+  /* Passed as the last argument of every callback above (see "Callback
+   * conventions"); NULL for the built-in models. */
+  void *user;
 } shm_model;
 
 /* ---- Plugin models ------------------------------------------------------

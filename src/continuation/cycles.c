@@ -367,7 +367,7 @@ shm_status shm_cont_cycles_from_hopf(const shm_params *ps, size_t ip, double lo,
   double y[2 * NMAX];
   memcpy(y, x_hopf, n * sizeof *y);
   if (m->n_outputs)
-    m->output(0.0, x_hopf, c.p, 0u, y + n);
+    m->output(0.0, x_hopf, c.p, 0u, y + n, m->user);
   if ((st = branch_push(br, &pt, x_hopf, y, y, err)) != SHM_OK)
     goto done;
   unsigned char block[NMAX + 2];

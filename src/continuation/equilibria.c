@@ -35,7 +35,7 @@ static shm_status eq_eval(void *vc, const double *u, double *F, double *J, int f
   double mu = u[n];
   cont_params(c->ps, 1, &c->ip, &mu, c->p);
   unsigned mode = 0;
-  if (c->m->rhs(0.0, u, F, c->p, mode) != 0)
+  if (c->m->rhs(0.0, u, F, c->p, mode, c->m->user) != 0)
     return shm_error_set(err, SHM_ERHS, "equilibria: right-hand side failed at %s = %g",
                          c->m->params[c->ip].name, mu);
   if (!J && !full)
@@ -51,7 +51,8 @@ static shm_status eq_eval(void *vc, const double *u, double *F, double *J, int f
       pp[i] = c->p[i] + h * dp[i];
       pm[i] = c->p[i] - h * dp[i];
     }
-    if (c->m->rhs(0.0, u, fp, pp, mode) != 0 || c->m->rhs(0.0, u, fm, pm, mode) != 0)
+    if (c->m->rhs(0.0, u, fp, pp, mode, c->m->user) != 0 ||
+        c->m->rhs(0.0, u, fm, pm, mode, c->m->user) != 0)
       return shm_error_set(err, SHM_ERHS, "equilibria: right-hand side failed");
     for (size_t i = 0; i < n; i++) {
       for (size_t j = 0; j < n; j++)
@@ -116,7 +117,7 @@ static shm_status eq_record(void *vc, const double *u, shm_point_type type, shm_
   double y[2 * NMAX];
   memcpy(y, c->x, n * sizeof *y);
   if (c->m->n_outputs)
-    c->m->output(0.0, c->x, c->p, 0u, y + n);
+    c->m->output(0.0, c->x, c->p, 0u, y + n, c->m->user);
   return branch_push(c->br, &pt, c->x, y, y, err);
 }
 

@@ -50,7 +50,7 @@ static int f_at(const fd_ctx *c, const double *u, double s, double *out) {
   double y[NMAX];
   for (size_t i = 0; i < c->n; i++)
     y[i] = c->x[i] + s * u[i];
-  return c->m->rhs(0.0, y, out, c->p, c->mode);
+  return c->m->rhs(0.0, y, out, c->p, c->mode, c->m->user);
 }
 
 /* D2 and D3 along u with step h (no extrapolation). */
@@ -86,14 +86,14 @@ static int stencil_crosses(const fd_ctx *c, const double *const *dirs, size_t nd
   double g0[64], g[64], y[NMAX];
   if (m->n_switch > 64)
     return 0;
-  m->switching(0.0, c->x, c->p, c->mode, g0);
+  m->switching(0.0, c->x, c->p, c->mode, g0, m->user);
   for (size_t d = 0; d < nd; d++)
     for (int k = -2; k <= 2; k++) {
       if (k == 0)
         continue;
       for (size_t i = 0; i < c->n; i++)
         y[i] = c->x[i] + k * h * dirs[d][i];
-      m->switching(0.0, y, c->p, c->mode, g);
+      m->switching(0.0, y, c->p, c->mode, g, m->user);
       for (size_t s = 0; s < m->n_switch; s++)
         if ((g0[s] > 0) != (g[s] > 0))
           return 1;

@@ -41,7 +41,7 @@ static shm_status hc_F(hc_ctx *c, const double *u, double *F, shm_error *err) {
   const double *x = u, *v = u + n, *w = u + 2 * n, om = u[3 * n];
   double p[SHM_MAX_PARAMS], J[NMAX * NMAX];
   cont_params(c->ps, 2, c->idx, u + 3 * n + 1, p);
-  if (c->m->rhs(0.0, x, F, p, 0u) != 0)
+  if (c->m->rhs(0.0, x, F, p, 0u, c->m->user) != 0)
     return shm_error_set(err, SHM_ERHS, "Hopf curve: right-hand side failed");
   shm_status st = shm_jacobian(c->m, p, 0.0, x, 0u, J, err);
   if (st != SHM_OK)
@@ -126,7 +126,7 @@ static shm_status hc_record(void *vc, const double *u, shm_point_type type, shm_
   double y[2 * NMAX];
   memcpy(y, c->u, n * sizeof *y);
   if (c->m->n_outputs)
-    c->m->output(0.0, c->u, c->p, 0u, y + n);
+    c->m->output(0.0, c->u, c->p, 0u, y + n, c->m->user);
   return branch_push(c->br, &pt, c->u, y, y, err);
 }
 

@@ -98,9 +98,9 @@ static shm_status setup(const shm_model *m, const double *p, const shm_hb_option
     for (size_t i = 0; i < s->n; i++) {
       const double h = FD_STEP * fmax(1.0, fabs(s->x_eq[i]));
       x[i] = s->x_eq[i] + h;
-      const double up = m->nonlin[j].signal(x, p);
+      const double up = m->nonlin[j].signal(x, p, m->user);
       x[i] = s->x_eq[i] - h;
-      const double dn = m->nonlin[j].signal(x, p);
+      const double dn = m->nonlin[j].signal(x, p, m->user);
       x[i] = s->x_eq[i];
       s->grad[g][i] = (up - dn) / (2.0 * h);
     }
@@ -130,9 +130,9 @@ static shm_status quasi_jacobian(const hb_setup *s, const double *gain, double *
   for (size_t j = 0; j < n; j++) {
     const double h = FD_STEP * fmax(1.0, fabs(s->x_eq[j]));
     x[j] = s->x_eq[j] + h;
-    const int r1 = s->m->rhs_quasi(0.0, x, fp, s->p, gain);
+    const int r1 = s->m->rhs_quasi(0.0, x, fp, s->p, gain, s->m->user);
     x[j] = s->x_eq[j] - h;
-    const int r2 = s->m->rhs_quasi(0.0, x, fm, s->p, gain);
+    const int r2 = s->m->rhs_quasi(0.0, x, fm, s->p, gain, s->m->user);
     x[j] = s->x_eq[j];
     if (r1 || r2)
       return shm_error_set(err, SHM_ERHS, "model '%s': quasi-linear right-hand side failed",

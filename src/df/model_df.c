@@ -8,11 +8,12 @@
 typedef struct {
   const shm_nonlinearity *nl;
   const double *p;
+  void *user; /* the model's */
 } law_ctx;
 
 static double law_at(double u, const void *user) {
   const law_ctx *c = user;
-  return c->nl->law(u, c->p);
+  return c->nl->law(u, c->p, c->user);
 }
 
 static shm_status check_index(const shm_model *model, size_t j, double A, shm_error *err) {
@@ -27,9 +28,9 @@ static shm_status check_index(const shm_model *model, size_t j, double A, shm_er
 }
 
 /* The slope at 0 by a symmetric difference quotient, for A = 0. */
-static double slope_at_zero(const shm_nonlinearity *nl, const double *p) {
+static double slope_at_zero(const shm_nonlinearity *nl, const double *p, void *user) {
   const double h = 1e-7 * (nl->amp_max > 0 ? nl->amp_max : 1.0);
-  return (nl->law(h, p) - nl->law(-h, p)) / (2.0 * h);
+  return (nl->law(h, p, user) - nl->law(-h, p, user)) / (2.0 * h);
 }
 
 shm_status shm_df_model_project(const shm_model *model, size_t j, const double *p, double A,
@@ -39,12 +40,12 @@ shm_status shm_df_model_project(const shm_model *model, size_t j, const double *
     return st;
   const shm_nonlinearity *nl = &model->nonlin[j];
   if (A == 0.0) {
-    *N = slope_at_zero(nl, p);
+    *N = slope_at_zero(nl, p, model->user);
     return SHM_OK;
   }
   double kinks[SHM_NL_MAX_KINKS];
-  const size_t nk = nl->kinks ? nl->kinks(p, kinks) : 0;
-  law_ctx c = {nl, p};
+  const size_t nk = nl->kinks ? nl->kinks(p, kinks, model->user) : 0;
+  law_ctx c = {nl, p, model->user};
   return shm_df_project(law_at, &c, A, nk, kinks, N, err);
 }
 
@@ -55,7 +56,7 @@ shm_status shm_df_model_exact(const shm_model *model, size_t j, const double *p,
     return st;
   if (!model->nonlin[j].describing)
     return shm_df_model_project(model, j, p, A, N, err);
-  *N = model->nonlin[j].describing(A, p);
+  *N = model->nonlin[j].describing(A, p, model->user);
   if (!isfinite(*N))
     return shm_error_set(err, SHM_ERANGE, "describing function of %s is not finite at A = %g",
                          model->nonlin[j].name, A);

@@ -20,9 +20,9 @@ shm_status shm_jacobian_fd(const shm_model *model, const double *p, double t, co
       xp[i] = x[i];
     const double h = scale * fmax(1.0, fabs(x[j]));
     xp[j] = x[j] + h;
-    const int s1 = model->rhs(t, xp, fp, p, mode);
+    const int s1 = model->rhs(t, xp, fp, p, mode, model->user);
     xp[j] = x[j] - h;
-    const int s2 = model->rhs(t, xp, fm, p, mode);
+    const int s2 = model->rhs(t, xp, fm, p, mode, model->user);
     if (s1 || s2)
       return shm_error_set(err, SHM_ERHS, "model '%s': right-hand side failed at t = %g",
                            model->name, t);
@@ -37,7 +37,7 @@ shm_status shm_jacobian(const shm_model *model, const double *p, double t, const
                         unsigned mode, double *J, shm_error *err) {
   if (!model->jacobian)
     return shm_jacobian_fd(model, p, t, x, mode, J, err);
-  if (model->jacobian(t, x, J, p, mode) != 0)
+  if (model->jacobian(t, x, J, p, mode, model->user) != 0)
     return shm_error_set(err, SHM_ERHS, "model '%s': Jacobian failed at t = %g", model->name, t);
   return SHM_OK;
 }

@@ -162,7 +162,9 @@ static void g5_eval(const double *x, double *dx, const double *p, double Fy, dou
                       (V / p[SHM_G5_SIGMA]) * lam * cth + L * cos(del) * deld;
 }
 
-static int g5_rhs(double t, const double *x, double *dx, const double *p, unsigned mode) {
+static int g5_rhs(double t, const double *x, double *dx, const double *p, unsigned mode,
+                  void *user) {
+  (void)user;
   (void)t;
   (void)mode;
   const tyre ty = tyre_at(p, x[SHM_G5_LAMBDA]);
@@ -171,7 +173,9 @@ static int g5_rhs(double t, const double *x, double *dx, const double *p, unsign
 }
 
 /* Analytic Jacobian, row-major 5 x 5; on |alpha| = alpha_g the inner branch. */
-static int g5_jacobian(double t, const double *x, double *J, const double *p, unsigned mode) {
+static int g5_jacobian(double t, const double *x, double *J, const double *p, unsigned mode,
+                       void *user) {
+  (void)user;
   (void)t;
   (void)mode;
   const double V = p[SHM_G5_V], Fz = p[SHM_G5_FZ], phi = p[SHM_G5_PHI];
@@ -204,7 +208,9 @@ static int g5_jacobian(double t, const double *x, double *J, const double *p, un
   return 0;
 }
 
-static void g5_output(double t, const double *x, const double *p, unsigned mode, double *y) {
+static void g5_output(double t, const double *x, const double *p, unsigned mode, double *y,
+                      void *user) {
+  (void)user;
   (void)t;
   (void)mode;
   const tyre ty = tyre_at(p, x[SHM_G5_LAMBDA]);
@@ -213,7 +219,9 @@ static void g5_output(double t, const double *x, const double *p, unsigned mode,
   y[2] = ty.Mz;
 }
 
-static void g5_switching(double t, const double *x, const double *p, unsigned mode, double *g) {
+static void g5_switching(double t, const double *x, const double *p, unsigned mode, double *g,
+                         void *user) {
+  (void)user;
   (void)t;
   (void)mode;
   const double lg = p[SHM_G5_SIGMA] * tan(p[SHM_G5_ALPHA_G]);
@@ -224,19 +232,28 @@ static void g5_switching(double t, const double *x, const double *p, unsigned mo
 /* Nonlinearities for the describing-function analyses (df.h), per unit Fz,
  * both of alpha: [0] Mz/Fz (sine arch, closed form with slope -cMa), [1]
  * Fy/Fz (smooth, numerical projection). */
-static double g5_alpha(const double *x, const double *p) {
+static double g5_alpha(const double *x, const double *p, void *user) {
+  (void)user;
   return atan(x[SHM_G5_LAMBDA] / p[SHM_G5_SIGMA]);
 }
 
-static double nl_mz_law(double u, const double *p) { return shm_gear5d_aligning_moment(p, u); }
-static double nl_fy_law(double u, const double *p) { return shm_gear5d_side_force(p, u); }
+static double nl_mz_law(double u, const double *p, void *user) {
+  (void)user;
+  return shm_gear5d_aligning_moment(p, u);
+}
+static double nl_fy_law(double u, const double *p, void *user) {
+  (void)user;
+  return shm_gear5d_side_force(p, u);
+}
 
-static size_t nl_mz_kinks(const double *p, double *u) {
+static size_t nl_mz_kinks(const double *p, double *u, void *user) {
+  (void)user;
   u[0] = p[SHM_G5_ALPHA_G];
   return 1;
 }
 
-static double nl_mz_df(double A, const double *p) {
+static double nl_mz_df(double A, const double *p, void *user) {
+  (void)user;
   return shm_df_sine_arch(A, -p[SHM_G5_CMA], p[SHM_G5_ALPHA_G]);
 }
 
@@ -248,10 +265,10 @@ static const shm_nonlinearity g5_nonlin[] = {
 };
 
 /* The quasi-linear rhs: Mz = Fz gain[0] alpha, Fy = Fz gain[1] alpha. */
-static int g5_rhs_quasi(double t, const double *x, double *dx, const double *p,
-                        const double *gain) {
+static int g5_rhs_quasi(double t, const double *x, double *dx, const double *p, const double *gain,
+                        void *user) {
   (void)t;
-  const double Fz = p[SHM_G5_FZ], alpha = g5_alpha(x, p);
+  const double Fz = p[SHM_G5_FZ], alpha = g5_alpha(x, p, user);
   g5_eval(x, dx, p, Fz * gain[1] * alpha, Fz * gain[0] * alpha);
   return 0;
 }

@@ -47,7 +47,7 @@ long shm_model_param_index(const shm_model *m, const char *name) {
 
 int shm_model_equilibrium(const shm_model *m, const double *p, double *x) {
   if (m->equilibrium)
-    return m->equilibrium(p, x);
+    return m->equilibrium(p, x, m->user);
   for (size_t i = 0; i < m->n_states; i++)
     x[i] = 0.0;
   return 0;
@@ -55,26 +55,26 @@ int shm_model_equilibrium(const shm_model *m, const double *p, double *x) {
 
 int shm_model_initial_state(const shm_model *m, const double *p, double *x) {
   if (m->initial)
-    return m->initial(p, x);
+    return m->initial(p, x, m->user);
   for (size_t i = 0; i < m->n_states; i++)
     x[i] = 0.0;
   return 0;
 }
 
 unsigned shm_model_initial_mode(const shm_model *m, double t, double *x, const double *p) {
-  return m->mode_at ? m->mode_at(t, x, p, 0u, (size_t)-1) : 0u;
+  return m->mode_at ? m->mode_at(t, x, p, 0u, (size_t)-1, m->user) : 0u;
 }
 
 int shm_model_rhs_at(const shm_model *m, double t, const double *x, const double *p,
                      double *dx) {
   if (!m->mode_at)
-    return m->rhs(t, x, dx, p, 0u);
+    return m->rhs(t, x, dx, p, 0u, m->user);
   if (m->n_states > SHM_MODEL_RHS_AT_MAX)
     return -1;
   double xc[SHM_MODEL_RHS_AT_MAX];
   memcpy(xc, x, m->n_states * sizeof *xc);
   const unsigned mode = shm_model_initial_mode(m, t, xc, p);
-  return m->rhs(t, xc, dx, p, mode);
+  return m->rhs(t, xc, dx, p, mode, m->user);
 }
 
 shm_role_kind shm_role_kind_of(shm_role role) {

@@ -77,7 +77,8 @@ static const char *const somieski_switch_names[] = {
 /* The friction switching functions (indices in g[]). */
 enum { SW_FRICTION = 4, SW_FRICTION_NEG = 5, N_SWITCH = 6 };
 
-static void somieski_derive(double *p, const unsigned char *given) {
+static void somieski_derive(double *p, const unsigned char *given, void *user) {
+  (void)user;
   if (!given[SHM_SOM_KAPPA])
     p[SHM_SOM_KAPPA] = -0.15 * p[SHM_SOM_A] * p[SHM_SOM_A] * p[SHM_SOM_CFA] * p[SHM_SOM_FZ];
 }
@@ -124,7 +125,9 @@ static double friction_moment(const double *p, const double *x, unsigned mode) {
   }
 }
 
-static int somieski_rhs(double t, const double *x, double *dx, const double *p, unsigned mode) {
+static int somieski_rhs(double t, const double *x, double *dx, const double *p, unsigned mode,
+                        void *user) {
+  (void)user;
   (void)t;
   const double V = p[SHM_SOM_V], sigma = p[SHM_SOM_SIGMA];
   if (mode == SHM_SOM_STICK) { /* psi_dot = 0 held: psi' = psi'' = 0 */
@@ -259,8 +262,9 @@ series_loop(const series_consts *q, series_work *w, size_t order, double *c, con
  * STICK. Cost: 4 products of series per order inside both limits, none
  * outside both, where the dynamics are linear. T's coefficient of the last
  * order is only computed where the STICK surfaces need it. */
-static int somieski_taylor(double t, const double *x, const double *p, unsigned mode,
-                           size_t order, double *c, double *gc) {
+static int somieski_taylor(double t, const double *x, const double *p, unsigned mode, size_t order,
+                           double *c, double *gc, void *user) {
+  (void)user;
   (void)t;
   enum { P = SHM_SOM_PSI, W = SHM_SOM_PSI_DOT, Y = SHM_SOM_Y1, N = SHM_SOM_NSTATES };
   const double V = p[SHM_SOM_V], sigma = p[SHM_SOM_SIGMA], Fz = p[SHM_SOM_FZ];
@@ -341,8 +345,9 @@ static int somieski_taylor(double t, const double *x, const double *p, unsigned 
 /* Analytic Jacobian; on a surface the inner (|alpha| <= limit) branch. The
  * friction moment is constant in each slip mode (and of zero derivative in
  * FREE away from psi_dot = 0); in STICK only y1 moves. */
-static int somieski_jacobian(double t, const double *x, double *J, const double *p,
-                             unsigned mode) {
+static int somieski_jacobian(double t, const double *x, double *J, const double *p, unsigned mode,
+                             void *user) {
+  (void)user;
   (void)t;
   if (mode == SHM_SOM_STICK) {
     for (size_t i = 0; i < 9; i++)
@@ -370,8 +375,9 @@ static int somieski_jacobian(double t, const double *x, double *J, const double 
   return 0;
 }
 
-static void somieski_output(double t, const double *x, const double *p, unsigned mode,
-                            double *y) {
+static void somieski_output(double t, const double *x, const double *p, unsigned mode, double *y,
+                            void *user) {
+  (void)user;
   (void)t;
   (void)mode;
   const double alpha = atan(x[SHM_SOM_Y1] / p[SHM_SOM_SIGMA]);
@@ -384,8 +390,9 @@ static void somieski_output(double t, const double *x, const double *p, unsigned
  * alpha -+ limit, atan being increasing, with the tangents kept per thread:
  * glibc's atan was ~10 % of the benchmark's integration time, measured,
  * most of it here). */
-static void somieski_switching(double t, const double *x, const double *p, unsigned mode,
-                               double *g) {
+static void somieski_switching(double t, const double *x, const double *p, unsigned mode, double *g,
+                               void *user) {
+  (void)user;
   (void)t;
   const double y1 = x[SHM_SOM_Y1], sigma = p[SHM_SOM_SIGMA];
   const double ytd = sigma * tan_of(p[SHM_SOM_DELTA], 0);
@@ -418,8 +425,9 @@ static unsigned mode_at_rest(const double *p, double *x) {
 }
 
 /* The mode after surface `which` (or at the start, which = (size_t)-1). */
-static unsigned somieski_mode_at(double t, double *x, const double *p, unsigned mode,
-                                 size_t which) {
+static unsigned somieski_mode_at(double t, double *x, const double *p, unsigned mode, size_t which,
+                                 void *user) {
+  (void)user;
   (void)t;
   if (p[SHM_SOM_MD] == 0.0)
     return SHM_SOM_FREE;
@@ -439,26 +447,37 @@ static unsigned somieski_mode_at(double t, double *x, const double *p, unsigned 
 /* Nonlinearities for the describing-function analyses (df.h), per unit Fz:
  * N1 of Mz/Fz (sine arch, cMa, alpha_g) and N2 of Fy/Fz (saturation, cFa,
  * delta), both of the slip angle alpha = atan(y1/sigma). */
-static double somieski_alpha(const double *x, const double *p) {
+static double somieski_alpha(const double *x, const double *p, void *user) {
+  (void)user;
   return atan(x[SHM_SOM_Y1] / p[SHM_SOM_SIGMA]);
 }
 
-static double nl_mz_law(double u, const double *p) { return shm_somieski_aligning_moment(p, u); }
-static double nl_fy_law(double u, const double *p) { return shm_somieski_side_force(p, u); }
+static double nl_mz_law(double u, const double *p, void *user) {
+  (void)user;
+  return shm_somieski_aligning_moment(p, u);
+}
+static double nl_fy_law(double u, const double *p, void *user) {
+  (void)user;
+  return shm_somieski_side_force(p, u);
+}
 
-static size_t nl_mz_kinks(const double *p, double *u) {
+static size_t nl_mz_kinks(const double *p, double *u, void *user) {
+  (void)user;
   u[0] = p[SHM_SOM_ALPHA_G];
   return 1;
 }
-static size_t nl_fy_kinks(const double *p, double *u) {
+static size_t nl_fy_kinks(const double *p, double *u, void *user) {
+  (void)user;
   u[0] = p[SHM_SOM_DELTA];
   return 1;
 }
 
-static double nl_mz_df(double A, const double *p) {
+static double nl_mz_df(double A, const double *p, void *user) {
+  (void)user;
   return shm_df_sine_arch(A, p[SHM_SOM_CMA], p[SHM_SOM_ALPHA_G]);
 }
-static double nl_fy_df(double A, const double *p) {
+static double nl_fy_df(double A, const double *p, void *user) {
+  (void)user;
   return shm_df_saturation(A, p[SHM_SOM_CFA], p[SHM_SOM_DELTA]);
 }
 
@@ -466,14 +485,19 @@ static double nl_fy_df(double A, const double *p) {
  * relay of level -Md: N = -4 Md/(pi A), A the amplitude of psi_dot (for
  * psi = a sin(w t), A = w a). Zero for Md = 0. Its jump is at u = 0 only,
  * so the projection needs no split (kinks NULL). */
-static double somieski_psi_dot(const double *x, const double *p) {
+static double somieski_psi_dot(const double *x, const double *p, void *user) {
+  (void)user;
   (void)p;
   return x[SHM_SOM_PSI_DOT];
 }
-static double nl_friction_law(double u, const double *p) {
+static double nl_friction_law(double u, const double *p, void *user) {
+  (void)user;
   return shm_df_relay_f(u, -p[SHM_SOM_MD]);
 }
-static double nl_friction_df(double A, const double *p) { return shm_df_relay(A, -p[SHM_SOM_MD]); }
+static double nl_friction_df(double A, const double *p, void *user) {
+  (void)user;
+  return shm_df_relay(A, -p[SHM_SOM_MD]);
+}
 
 static const shm_nonlinearity somieski_nonlin[] = {
     {"Mz", "alpha", "rad", "aligning moment per unit Fz, Mz/Fz [m] (describing function N1)",
@@ -488,7 +512,8 @@ static const shm_nonlinearity somieski_nonlin[] = {
 /* The quasi-linear rhs: Mz = Fz gain[0] alpha, Fy = Fz gain[1] alpha, and
  * the friction moment gain[2] psi_dot. */
 static int somieski_rhs_quasi(double t, const double *x, double *dx, const double *p,
-                              const double *gain) {
+                              const double *gain, void *user) {
+  (void)user;
   (void)t;
   const double V = p[SHM_SOM_V], sigma = p[SHM_SOM_SIGMA], Fz = p[SHM_SOM_FZ];
   const double alpha = atan(x[SHM_SOM_Y1] / sigma);

@@ -60,11 +60,11 @@ static int flow_rhs(double t, const double *u, double *du, void *user) {
   flow_ctx *c = user;
   const shm_model *m = c->model;
   const size_t n = c->n;
-  int rc = m->rhs(t, u, du, c->p, c->mode);
+  int rc = m->rhs(t, u, du, c->p, c->mode, m->user);
   if (rc != 0 || c->cfg == CFG_X)
     return rc;
   if (m->jacobian)
-    rc = m->jacobian(t, u, c->J, c->p, c->mode);
+    rc = m->jacobian(t, u, c->J, c->p, c->mode, m->user);
   else if (shm_jacobian_fd(m, c->p, t, u, c->mode, c->J, NULL) != SHM_OK)
     rc = -1;
   if (rc != 0)
@@ -80,8 +80,8 @@ static int flow_rhs(double t, const double *u, double *du, void *user) {
     }
   if (c->cfg != CFG_SENS)
     return 0;
-  if ((rc = m->rhs(t, u, c->f1, c->p_plus, c->mode)) != 0 ||
-      (rc = m->rhs(t, u, c->f2, c->p_minus, c->mode)) != 0)
+  if ((rc = m->rhs(t, u, c->f1, c->p_plus, c->mode, m->user)) != 0 ||
+      (rc = m->rhs(t, u, c->f2, c->p_minus, c->mode, m->user)) != 0)
     return rc;
   const double *z = u + n + n * n;
   double *dz = du + n + n * n;
@@ -96,7 +96,7 @@ static int flow_rhs(double t, const double *u, double *du, void *user) {
 
 static void flow_switching(double t, const double *u, double *g, void *user) {
   flow_ctx *c = user;
-  c->model->switching(t, u, c->p, c->mode, g);
+  c->model->switching(t, u, c->p, c->mode, g, c->model->user);
 }
 
 /* Mode change at surface `which`; saltation of Phi and z when f jumps. */
@@ -109,23 +109,23 @@ static int flow_on_switch(double t, double *u, size_t which, void *user) {
   double xm[NMAX], fm[NMAX], fp[NMAX], grad[NMAX];
   memcpy(xm, u, n * sizeof *xm);
   const unsigned old = c->mode;
-  const unsigned mode = m->mode_at(t, u, c->p, old, which);
+  const unsigned mode = m->mode_at(t, u, c->p, old, which, m->user);
   if (mode == old)
     return 0;
   c->mode = mode;
   if (c->cfg == CFG_X)
     return 1;
-  if (m->rhs(t, xm, fm, c->p, old) != 0 || m->rhs(t, u, fp, c->p, mode) != 0)
+  if (m->rhs(t, xm, fm, c->p, old, m->user) != 0 || m->rhs(t, u, fp, c->p, mode, m->user) != 0)
     return 1;
   /* grad g_which at the switching point, by central differences. */
   for (size_t j = 0; j < n; j++) {
     const double h = cbrt(DBL_EPSILON) * fmax(1.0, fabs(xm[j]));
     const double keep = xm[j];
     xm[j] = keep + h;
-    m->switching(t, xm, c->p, old, c->g);
+    m->switching(t, xm, c->p, old, c->g, m->user);
     const double gp = c->g[which];
     xm[j] = keep - h;
-    m->switching(t, xm, c->p, old, c->g);
+    m->switching(t, xm, c->p, old, c->g, m->user);
     grad[j] = (gp - c->g[which]) / (2.0 * h);
     xm[j] = keep;
   }
@@ -153,7 +153,7 @@ static void flow_events(double t, const double *u, double *g, void *user) {
   flow_ctx *c = user;
   const shm_model *m = c->model;
   const size_t n = c->n;
-  if (m->rhs(t, u, c->ef, c->p, c->mode) != 0) {
+  if (m->rhs(t, u, c->ef, c->p, c->mode, m->user) != 0) {
     c->rhs_failed = 1;
     for (size_t i = 0; i < n + c->n_out; i++)
       g[i] = 1.0;
@@ -166,10 +166,10 @@ static void flow_events(double t, const double *u, double *g, void *user) {
   const double h = 1e-7 * c->T;
   for (size_t i = 0; i < n; i++)
     c->ex[i] = u[i] + h * c->ef[i];
-  m->output(t, c->ex, c->p, c->mode, c->ey1);
+  m->output(t, c->ex, c->p, c->mode, c->ey1, m->user);
   for (size_t i = 0; i < n; i++)
     c->ex[i] = u[i] - h * c->ef[i];
-  m->output(t, c->ex, c->p, c->mode, c->ey2);
+  m->output(t, c->ex, c->p, c->mode, c->ey2, m->user);
   for (size_t k = 0; k < c->n_out; k++)
     g[n + k] = (c->ey1[k] - c->ey2[k]) / (2.0 * h);
 }
@@ -183,7 +183,7 @@ static void note_extrema(flow_ctx *c, double t, const double *u) {
   }
   if (c->n_out == 0)
     return;
-  c->model->output(t, u, c->p, c->mode, c->ey1);
+  c->model->output(t, u, c->p, c->mode, c->ey1, c->model->user);
   for (size_t k = 0; k < c->n_out; k++) {
     c->xmin[n + k] = fmin(c->xmin[n + k], c->ey1[k]);
     c->xmax[n + k] = fmax(c->xmax[n + k], c->ey1[k]);

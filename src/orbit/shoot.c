@@ -154,7 +154,7 @@ static shm_status residual(const shoot_ctx *s, const double *x, double T, double
     double xc[NMAX];
     memcpy(xc, x, n * sizeof *xc);
     const unsigned mode = shm_model_initial_mode(s->m, 0.0, xc, s->p);
-    if (s->m->rhs(0.0, xc, f0, s->p, mode) != 0 ||
+    if (s->m->rhs(0.0, xc, f0, s->p, mode, s->m->user) != 0 ||
         shm_jacobian(s->m, s->p, 0.0, xc, mode, J, NULL) != SHM_OK)
       return shm_error_set(err, SHM_ERHS, "shooting: right-hand side failed");
     phase = f0[s->opt->phase_state];

@@ -26,7 +26,7 @@ shm_params *shm_params_create(const shm_model *model) {
              (model->params[i].flags & SHM_PARAM_DERIVED) ? "derived" : "default");
   }
   if (model->derive)
-    model->derive(ps->value, ps->given);
+    model->derive(ps->value, ps->given, model->user);
   return ps;
 }
 
@@ -207,7 +207,7 @@ shm_status shm_params_assign(shm_params *ps, const char *assignment, const char 
 shm_status shm_params_finish(shm_params *ps, shm_error *err) {
   const shm_model *m = ps->model;
   if (m->derive)
-    m->derive(ps->value, ps->given);
+    m->derive(ps->value, ps->given, m->user);
   for (size_t i = 0; i < m->n_params; i++) {
     if (!isfinite(ps->value[i]))
       return shm_error_set(err, SHM_ERANGE, "%s is not finite (derived from the others)",
@@ -215,7 +215,7 @@ shm_status shm_params_finish(shm_params *ps, shm_error *err) {
   }
   if (m->check) {
     char msg[400] = "";
-    if (m->check(ps->value, msg, sizeof msg) != 0)
+    if (m->check(ps->value, msg, sizeof msg, m->user) != 0)
       return shm_error_set(err, SHM_ERANGE, "parameters of model '%s' are not physical: %s",
                            m->name, msg);
   }
@@ -234,5 +234,5 @@ void shm_params_eval(const shm_params *ps, size_t n, const size_t *idx, const do
     given[idx[j]] = 1;
   }
   if (m->derive)
-    m->derive(p_out, given);
+    m->derive(p_out, given, m->user);
 }

@@ -49,14 +49,14 @@ typedef struct {
 
 static double output_value(event_ctx *c, double t, const double *x) {
   const shm_model *m = c->ctx->model;
-  m->output(t, x, c->ctx->p, c->ctx->mode, c->y);
+  m->output(t, x, c->ctx->p, c->ctx->mode, c->y, m->user);
   return c->y[c->out];
 }
 
 static void settle_events(double t, const double *x, double *g, void *user) {
   event_ctx *c = user;
   const shm_model *m = c->ctx->model;
-  m->rhs(t, x, c->f, c->ctx->p, c->ctx->mode);
+  m->rhs(t, x, c->f, c->ctx->p, c->ctx->mode, m->user);
   g[0] = c->f[c->sec];
   if (c->out < 0)
     return;
@@ -201,7 +201,7 @@ shm_status shm_settle(const shm_model *model, const double *p, const shm_ode_met
       for (size_t i = 0; i < n; i++)
         peak[i] = fmax(peak[i], fabs(x[i] - xeq[i]));
       low_checks = decayed(x, xeq, peak, n, opt->decay_tol) ? low_checks + 1 : 0;
-      rest_checks = model->rhs(t_next, x, f, p, ctx.mode) == 0 &&
+      rest_checks = model->rhs(t_next, x, f, p, ctx.mode, model->user) == 0 &&
                             at_rest(x, x_prev, f, peak, n, opt->decay_tol, chunk)
                         ? rest_checks + 1
                         : 0;

@@ -7,7 +7,7 @@
 
 static int model_rhs(double t, const double *x, double *dx, void *user) {
   shm_model_ctx *c = user;
-  const int rc = c->model->rhs(t, x, dx, c->p, c->mode);
+  const int rc = c->model->rhs(t, x, dx, c->p, c->mode, c->model->user);
   if (rc != 0)
     c->rhs_status = rc;
   return rc;
@@ -15,13 +15,13 @@ static int model_rhs(double t, const double *x, double *dx, void *user) {
 
 static int model_jac(double t, const double *x, double *jac, void *user) {
   shm_model_ctx *c = user;
-  return c->model->jacobian(t, x, jac, c->p, c->mode);
+  return c->model->jacobian(t, x, jac, c->p, c->mode, c->model->user);
 }
 
 static int model_taylor(double t, const double *x, size_t order, double *c, double *gc,
                         void *user) {
   shm_model_ctx *c_ = user;
-  const int rc = c_->model->taylor(t, x, c_->p, c_->mode, order, c, gc);
+  const int rc = c_->model->taylor(t, x, c_->p, c_->mode, order, c, gc, c_->model->user);
   if (rc != 0)
     c_->rhs_status = rc;
   return rc;
@@ -29,7 +29,7 @@ static int model_taylor(double t, const double *x, size_t order, double *c, doub
 
 static void model_switching(double t, const double *x, double *g, void *user) {
   shm_model_ctx *c = user;
-  c->model->switching(t, x, c->p, c->mode, g);
+  c->model->switching(t, x, c->p, c->mode, g, c->model->user);
 }
 
 /* At surface `which`: the model's next mode (it may project x). */
@@ -37,7 +37,7 @@ static int model_on_switch(double t, double *x, size_t which, void *user) {
   shm_model_ctx *c = user;
   if (!c->model->mode_at)
     return 0;
-  const unsigned mode = c->model->mode_at(t, x, c->p, c->mode, which);
+  const unsigned mode = c->model->mode_at(t, x, c->p, c->mode, which, c->model->user);
   const int changed = mode != c->mode;
   c->mode = mode;
   return changed;
@@ -60,7 +60,7 @@ void shm_model_system(shm_model_ctx *ctx, shm_system *sys) {
 static int emit(const shm_model_ctx *c, double t, const double *x, double *y,
                 shm_sample_fn sample, void *user) {
   if (c->model->output && c->model->n_outputs)
-    c->model->output(t, x, c->p, c->mode, y);
+    c->model->output(t, x, c->p, c->mode, y, c->model->user);
   return sample ? sample(t, x, y, user) : 0;
 }
 

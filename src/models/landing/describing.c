@@ -10,46 +10,63 @@
 #include "internal.h"
 #include "shimmy/df.h"
 
-static double alpha_l(const double *x, const double *p) {
+static double alpha_l(const double *x, const double *p, void *user) {
+  (void)user;
   return atan(x[SHM_LND_Y1_L] / p[SHM_LND_SIGMA]);
 }
-static double alpha_r(const double *x, const double *p) {
+static double alpha_r(const double *x, const double *p, void *user) {
+  (void)user;
   return atan(x[SHM_LND_Y1_R] / p[SHM_LND_SIGMA]);
 }
-static double mz_law(double u, const double *p) { return lnd_aligning_moment(p, u); }
-static double fy_law(double u, const double *p) { return lnd_side_force(p, u); }
-static size_t mz_kinks(const double *p, double *u) {
+static double mz_law(double u, const double *p, void *user) {
+  (void)user;
+  return lnd_aligning_moment(p, u);
+}
+static double fy_law(double u, const double *p, void *user) {
+  (void)user;
+  return lnd_side_force(p, u);
+}
+static size_t mz_kinks(const double *p, double *u, void *user) {
+  (void)user;
   u[0] = p[SHM_LND_ALPHA_G];
   return 1;
 }
-static size_t fy_kinks(const double *p, double *u) {
+static size_t fy_kinks(const double *p, double *u, void *user) {
+  (void)user;
   u[0] = p[SHM_LND_DELTA];
   return 1;
 }
-static double mz_df(double A, const double *p) {
+static double mz_df(double A, const double *p, void *user) {
+  (void)user;
   return shm_df_sine_arch(A, p[SHM_LND_CMA], p[SHM_LND_ALPHA_G]);
 }
-static double fy_df(double A, const double *p) {
+static double fy_df(double A, const double *p, void *user) {
+  (void)user;
   return shm_df_saturation(A, p[SHM_LND_CFA], p[SHM_LND_DELTA]);
 }
 
-static double slip_l(const double *x, const double *p) {
+static double slip_l(const double *x, const double *p, void *user) {
+  (void)user;
   return x[SHM_LND_U1_L] / p[SHM_LND_SIGMA_X];
 }
-static double slip_r(const double *x, const double *p) {
+static double slip_r(const double *x, const double *p, void *user) {
+  (void)user;
   return x[SHM_LND_U1_R] / p[SHM_LND_SIGMA_X];
 }
 /* Fx/Fz = mu sat(C_kappa slip/mu): a saturation of slope C_kappa at slip
  * mu/C_kappa (zero when mu = 0). */
-static double fx_law(double u, const double *p) {
+static double fx_law(double u, const double *p, void *user) {
+  (void)user;
   const double mu = p[SHM_LND_MU_X];
   return mu > 0.0 ? shm_df_saturation_f(u, p[SHM_LND_CKAPPA], mu / p[SHM_LND_CKAPPA]) : 0.0;
 }
-static size_t fx_kinks(const double *p, double *u) {
+static size_t fx_kinks(const double *p, double *u, void *user) {
+  (void)user;
   u[0] = p[SHM_LND_MU_X] / p[SHM_LND_CKAPPA];
   return p[SHM_LND_MU_X] > 0.0 ? 1 : 0;
 }
-static double fx_df(double A, const double *p) {
+static double fx_df(double A, const double *p, void *user) {
+  (void)user;
   const double mu = p[SHM_LND_MU_X];
   return mu > 0.0 ? shm_df_saturation(A, p[SHM_LND_CKAPPA], mu / p[SHM_LND_CKAPPA]) : 0.0;
 }

@@ -81,7 +81,8 @@ static int finite_all(const double *v, size_t n) {
   return 1;
 }
 
-int lnd_rhs(double t, const double *x, double *dx, const double *p, unsigned mode) {
+int lnd_rhs(double t, const double *x, double *dx, const double *p, unsigned mode, void *user) {
+  (void)user;
   (void)mode;
   lnd_forces f;
   lnd_eval(t, x, p, NULL, &f);
@@ -89,7 +90,9 @@ int lnd_rhs(double t, const double *x, double *dx, const double *p, unsigned mod
   return finite_all(dx, SHM_LND_NSTATES) ? 0 : 1;
 }
 
-int lnd_rhs_quasi(double t, const double *x, double *dx, const double *p, const double *gain) {
+int lnd_rhs_quasi(double t, const double *x, double *dx, const double *p, const double *gain,
+                  void *user) {
+  (void)user;
   lnd_forces f;
   lnd_eval(t, x, p, gain, &f);
   lnd_accelerations(x, p, &f, dx);
@@ -130,7 +133,8 @@ double shm_landing_energy(const double *p, const double *x) {
   return E;
 }
 
-void lnd_output(double t, const double *x, const double *p, unsigned mode, double *y) {
+void lnd_output(double t, const double *x, const double *p, unsigned mode, double *y, void *user) {
+  (void)user;
   (void)mode;
   lnd_forces f;
   lnd_eval(t, x, p, NULL, &f);
@@ -161,7 +165,9 @@ const char *const lnd_switch_names[LND_NSWITCH] = {
     "s_dot=-v_fric"};
 
 /* Surfaces that cannot be reached in this parameter set stay at 1. */
-void lnd_switching(double t, const double *x, const double *p, unsigned mode, double *g) {
+void lnd_switching(double t, const double *x, const double *p, unsigned mode, double *g,
+                   void *user) {
+  (void)user;
   (void)mode;
   lnd_forces f;
   lnd_eval(t, x, p, NULL, &f);

@@ -20,8 +20,8 @@ extern const shm_var_info lnd_states[SHM_LND_NSTATES];
 extern const shm_var_info lnd_outputs[SHM_LND_NOUTPUTS];
 extern const char *const lnd_switch_names[LND_NSWITCH];
 
-void lnd_derive(double *p, const unsigned char *given);
-int lnd_check(const double *p, char *msg, size_t msg_len);
+void lnd_derive(double *p, const unsigned char *given, void *user);
+int lnd_check(const double *p, char *msg, size_t msg_len, void *user);
 
 /* Everything the equations of motion need at (t, x), wheel 0 left, 1 right. */
 typedef struct {
@@ -62,19 +62,21 @@ double lnd_strut_load(const double *p);
 /* Equations of motion given forces (shared by rhs and rhs_quasi). */
 void lnd_accelerations(const double *x, const double *p, const lnd_forces *f, double *dx);
 
-int lnd_rhs(double t, const double *x, double *dx, const double *p, unsigned mode);
-void lnd_output(double t, const double *x, const double *p, unsigned mode, double *y);
-void lnd_switching(double t, const double *x, const double *p, unsigned mode, double *g);
+int lnd_rhs(double t, const double *x, double *dx, const double *p, unsigned mode, void *user);
+void lnd_output(double t, const double *x, const double *p, unsigned mode, double *y, void *user);
+void lnd_switching(double t, const double *x, const double *p, unsigned mode, double *g,
+                   void *user);
 
 /* The stroke where the static strut force (gas law and stops, no damping)
  * equals `load` [N], by bisection (the force is increasing in s). */
 double lnd_stroke_at(const double *p, double load);
 
-int lnd_equilibrium(const double *p, double *x);
-int lnd_initial(const double *p, double *x);
+int lnd_equilibrium(const double *p, double *x, void *user);
+int lnd_initial(const double *p, double *x, void *user);
 
 #define LND_NNONLIN 6
 extern const shm_nonlinearity lnd_nonlin[LND_NNONLIN];
-int lnd_rhs_quasi(double t, const double *x, double *dx, const double *p, const double *gain);
+int lnd_rhs_quasi(double t, const double *x, double *dx, const double *p, const double *gain,
+                  void *user);
 
 #endif

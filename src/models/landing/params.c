@@ -162,13 +162,15 @@ double lnd_tyre_load(const double *p) {
   return lnd_strut_load(p) + p[SHM_LND_MU] * p[SHM_LND_G];
 }
 
-void lnd_derive(double *p, const unsigned char *given) {
+void lnd_derive(double *p, const unsigned char *given, void *user) {
+  (void)user;
   if (!given[SHM_LND_KAPPA])
     p[SHM_LND_KAPPA] =
         -0.15 * p[SHM_LND_A] * p[SHM_LND_A] * p[SHM_LND_CFA] * lnd_tyre_load(p);
 }
 
-int lnd_check(const double *p, char *msg, size_t len) {
+int lnd_check(const double *p, char *msg, size_t len, void *user) {
+  (void)user;
   const double A = p[SHM_LND_AREA], V0 = p[SHM_LND_VOL0], smax = p[SHM_LND_S_MAX];
   if (!(V0 > A * smax)) {
     snprintf(msg, len,

@@ -45,7 +45,8 @@ double shm_landing_static_stroke(const double *p, double load) {
   return lnd_stroke_at(p, load);
 }
 
-int lnd_equilibrium(const double *p, double *x) {
+int lnd_equilibrium(const double *p, double *x, void *user) {
+  (void)user;
   for (size_t i = 0; i < SHM_LND_NSTATES; i++)
     x[i] = 0.0;
   const double s = shm_landing_static_stroke(p, lnd_strut_load(p));
@@ -59,12 +60,12 @@ int lnd_equilibrium(const double *p, double *x) {
   return 0;
 }
 
-int lnd_initial(const double *p, double *x) {
+int lnd_initial(const double *p, double *x, void *user) {
   for (size_t i = 0; i < SHM_LND_NSTATES; i++)
     x[i] = 0.0;
   if (p[SHM_LND_VERTICAL] == 0.0) {
     /* Frozen vertical dynamics: the gear stands at its static equilibrium. */
-    if (lnd_equilibrium(p, x) != 0)
+    if (lnd_equilibrium(p, x, user) != 0)
       return 1;
   } else {
     const double s = lnd_stroke_at(p, -p[SHM_LND_MU] * p[SHM_LND_G]);
