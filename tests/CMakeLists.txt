@@ -6,6 +6,10 @@ foreach(src ${SHIMMY_UNIT_TESTS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
   target_compile_options(${name} PRIVATE ${SHIMMY_WARNINGS})
   target_link_libraries(${name} PRIVATE libshimmy OpenMP::OpenMP_C) # test_ode's threads
+  if(name STREQUAL "test_plugin") # builds plugins from examples/plugin and tests/plugin
+    target_compile_definitions(${name} PRIVATE SHIMMY_TEST_CC="${CMAKE_C_COMPILER}"
+      SHIMMY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endif()
   if(name MATCHES "^test_study_") # the studies are checked against the CLI's CSV
     add_test(NAME ${name} COMMAND ${name} $<TARGET_FILE:shimmy>)
     set_tests_properties(${name} PROPERTIES ENVIRONMENT

@@ -175,6 +175,8 @@ int main(void) {
     CHECK(mi->rhs && mi->output && mi->n_states > 0 && mi->n_params <= SHM_MAX_PARAMS);
     CHECK(shm_model_find(mi->name) == mi);
     CHECK(mi->n_switch == 0 || (mi->switching && mi->switch_names));
+    shm_error err;
+    CHECK_STATUS(shm_model_validate(mi, &err), SHM_OK); /* as every plugin must */
     test_roles(mi);
     /* Every built-in model has the roles the studies need. */
     CHECK(shm_model_role(mi, SHM_ROLE_SPEED) >= 0);

@@ -194,13 +194,21 @@ int cli_get_long(const cli_args *args, const char *name, long def, long lo, long
   return CLI_OK;
 }
 
+/* The plugins loaded so far (the report runs every command on one). */
+static struct {
+  char path[1024];
+  const shm_model *model;
+} loaded[8];
+static size_t n_loaded;
+
+const shm_model *cli_loaded_plugin(const char *path) {
+  for (size_t i = 0; path && i < n_loaded; i++)
+    if (strcmp(loaded[i].path, path) == 0)
+      return loaded[i].model;
+  return NULL;
+}
+
 int cli_find_model(const char *name, const shm_model **model) {
-  /* The plugins loaded so far (the report runs every command on one). */
-  static struct {
-    char path[1024];
-    const shm_model *model;
-  } loaded[8];
-  static size_t n_loaded;
   *model = NULL;
   if (!shm_model_is_plugin_path(name)) {
     *model = shm_model_find(name);
@@ -212,11 +220,9 @@ int cli_find_model(const char *name, const shm_model **model) {
     fprintf(stderr, "; or a plugin's file, e.g. ./mygear.so)\n");
     return CLI_USAGE;
   }
-  for (size_t i = 0; i < n_loaded; i++)
-    if (strcmp(loaded[i].path, name) == 0) {
-      *model = loaded[i].model;
-      return CLI_OK;
-    }
+  *model = cli_loaded_plugin(name);
+  if (*model)
+    return CLI_OK;
   if (strlen(name) >= sizeof loaded[0].path || n_loaded == sizeof loaded / sizeof loaded[0])
     return cli_error(CLI_USAGE, "--model %s: path too long, or too many plugins", name);
   shm_error err;

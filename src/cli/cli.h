@@ -81,6 +81,8 @@ int cli_get_long(const cli_args *args, const char *name, long def, long lo, long
  * path, and kept loaded until the process ends: parameter sets and results
  * point into it). On error prints and returns CLI_USAGE. */
 int cli_find_model(const char *name, const shm_model **model);
+/* The model of the plugin loaded from `path`, or NULL if none was. */
+const shm_model *cli_loaded_plugin(const char *path);
 
 /* Resolve --model, --params, --set into a finished parameter set. On error
  * prints and returns the exit code (ps is then NULL). */

@@ -56,7 +56,12 @@ int main(int argc, char **argv) {
     if (rc != CLI_OK)
       return rc;
     cli_apply_threads(&common);
-    return cmd->run(&common, &args);
+    rc = cmd->run(&common, &args);
+    /* Bad input with a plugin: the messages name the model, say its file. */
+    const shm_model *plugin = cli_loaded_plugin(common.model_name);
+    if (rc == CLI_USAGE && plugin)
+      cli_error(rc, "(model '%s' is the plugin %s)", plugin->name, common.model_name);
+    return rc;
   }
   fprintf(stderr, "shimmy: unknown command '%s'\n\n", argv[1]);
   usage(stderr);
