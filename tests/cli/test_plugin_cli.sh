@@ -70,7 +70,8 @@ expect_status 0 "models list unchanged" -- "$SHIMMY" models --out "$TMP/list.csv
 expect_status 0 "params of a plugin" -- "$SHIMMY" params --model "$FP" --set beta=0.5 --out "$TMP/p.csv"
 expect_contains "$TMP/p.csv" "beta,0.5,deg,--set" "params --set on a plugin"
 # A path without '/' is the file in the working folder, not a library search.
-(cd "$TMP" && "$SHIMMY" eig --model freeplay.so >"$TMP/local.csv" 2>"$TMP/local.err") && ok ||
+shimmy_abs=$(realpath "$SHIMMY")
+(cd "$TMP" && "$shimmy_abs" eig --model freeplay.so >"$TMP/local.csv" 2>"$TMP/local.err") && ok ||
   bad "--model freeplay.so in the working folder: $(cat "$TMP/local.err")"
 
 # (b) Freeplay: the origin lies in the gap, where the spring has no
