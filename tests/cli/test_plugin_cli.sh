@@ -57,6 +57,22 @@ same_as_builtin "$SOM" limit-cycle --method dopri5 --set Md=10 --sweep V=40,60
 same_as_builtin "$SOM" simulate --set Md=20 --init psi=0.05 --t-end 2 --dt 0.002 --method dopri5
 same_as_builtin "$SOM" eig --sweep V=20:80:4 --set Md=20
 
+# The minimal plugin of docs/writing-a-model.md, as printed there, builds and
+# is Somieski's gear with linear tyre laws: somieski with a = 0, kappa = 0
+# and the tyre limits far out has the same critical speed (a second route:
+# the built-in model with its own equations).
+python3 - "$TESTS/../docs/writing-a-model.md" "$TMP/mygear.c" <<'PY'
+import sys
+s = open(sys.argv[1]).read()
+i = s.index("```c\n/* mygear.c */") + 5
+open(sys.argv[2], "w").write(s[i:s.index("```", i)])
+PY
+build -Wall -Wextra -Werror "$TMP/mygear.c" -o "$TMP/mygear.so" && ok || bad "the documented plugin builds"
+expect_status 0 "documented plugin" -- "$SHIMMY" critical --model "$TMP/mygear.so" --out "$TMP/my.csv"
+expect_status 0 "somieski, linear tyre" -- "$SHIMMY" critical --set a=0 --set kappa=0 --set delta=89 \
+  --set alpha_g=89 --out "$TMP/lin.csv"
+compare "$TMP/my.csv" "$TMP/lin.csv" 1e-12 "the documented plugin's critical speed"
+
 # models --model describes a plugin; params lists its parameters.
 expect_status 0 "models --model plugin" -- "$SHIMMY" models --model "$FP" --out "$TMP/m.csv"
 expect_contains "$TMP/m.csv" "kind,name,unit,default,range,role,description" "description header"
