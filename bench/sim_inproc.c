@@ -45,7 +45,7 @@ double shm_bench_simulate(const char *method_name, long repeat, double *final3) 
     return -1;
   for (size_t i = 0; i < m->n_params; i++)
     p[i] = m->params[i].def * m->params[i].to_si;
-  m->derive(p, given);
+  m->derive(p, given, m->user);
   shm_ode_options opt;
   shm_ode_options_default(&opt);
   opt.rtol = 1e-8;
