@@ -49,7 +49,7 @@ configure_file(include/shimmy/version.h.in include/shimmy/version.h @ONLY)
 set(SHIMMY_DEPS
   PkgConfig::LAPACKE PkgConfig::INIH PkgConfig::PLPLOT
   SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
-  OpenMP::OpenMP_C Threads::Threads m)
+  OpenMP::OpenMP_C Threads::Threads ${CMAKE_DL_LIBS} m) # dl: plugin models (src/models/plugin.c)
 set(SHIMMY_PUBLIC_INCLUDES
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>

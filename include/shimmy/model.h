@@ -10,13 +10,17 @@
  * Parameters reach the model as a flat array p[] in SI units (angles in rad),
  * in the order of `params`.  Display units (the units a user types, e.g. the
  * tyre-law angles in degrees) are converted by the params module with the
- * factor `to_si`.  Adding a model means writing one file in src/models/ and
- * one line in the registry (src/models/registry.c); every analysis then works
- * on it. */
+ * factor `to_si`.  A model is either built in (one file in src/models/ and
+ * one line in the registry, src/models/registry.c) or a plugin: a shared
+ * object of the user's own, built against this header alone and loaded at
+ * run time (shm_model_load, below; docs/writing-a-model.md). Every analysis
+ * works on either. */
 #ifndef SHIMMY_MODEL_H
 #define SHIMMY_MODEL_H
 
 #include <stddef.h>
+
+#include "shimmy/status.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -54,6 +58,13 @@ typedef struct {
  * x, p are inputs; `mode` is the discrete state (0 for smooth or kinked
  * models). Jacobians are row-major n x n: J[i*n + j] = df_i/dx_j.
  *
+ * Every callback gets, as its last argument, the descriptor's `user`
+ * pointer (shm_model.user; NULL for the built-in models): the model's own
+ * data, e.g. the object of a model written in another language behind a
+ * C trampoline. The analyses call the callbacks from many threads at once
+ * (sweeps run their points in parallel), so what `user` points to must be
+ * safe to read concurrently (or the model must lock it).
+ *
  * Mode 0 is a hybrid model's REFERENCE mode: its rhs must be defined at every
  * state, with the non-smooth terms evaluated from the state itself (for dry
  * friction -Md sign(psi_dot), sign(0) = 0). The linear analyses (eigenvalues,
@@ -61,12 +72,12 @@ typedef struct {
  * 0, so a term that is piecewise constant there (Coulomb friction) does not
  * enter them; simulation and the flow of orbit.h run in the modes mode_at
  * gives, and f at a state in its own mode is shm_model_rhs_at. */
-typedef int (*shm_rhs_fn)(double t, const double *x, double *dx, const double *p,
-                          unsigned mode);
-typedef int (*shm_jac_fn)(double t, const double *x, double *jac, const double *p,
-                          unsigned mode);
+typedef int (*shm_rhs_fn)(double t, const double *x, double *dx, const double *p, unsigned mode,
+                          void *user);
+typedef int (*shm_jac_fn)(double t, const double *x, double *jac, const double *p, unsigned mode,
+                          void *user);
 typedef int (*shm_taylor_fn)(double t, const double *x, const double *p, unsigned mode,
-                             size_t order, double *c, double *gc);
+                             size_t order, double *c, double *gc, void *user);
 
 /* The most kinks a static law may list (shm_nonlinearity.kinks). */
 #define SHM_NL_MAX_KINKS 8
@@ -82,16 +93,17 @@ typedef struct {
                              with the same input share its amplitude */
   const char *input_unit; /* e.g. "rad" */
   const char *description;
-  /* The input signal u(x; p), p in SI. */
-  double (*signal)(const double *x, const double *p);
+  /* The input signal u(x; p), p in SI. (`user`: shm_model.user, as for
+   * every callback.) */
+  double (*signal)(const double *x, const double *p, void *user);
   /* The static law f(u; p) in the units the quasi-linear rhs multiplies. */
-  double (*law)(double u, const double *p);
+  double (*law)(double u, const double *p, void *user);
   /* The points u > 0 where f has a kink or a jump, into u[SHM_NL_MAX_KINKS];
    * returns their number. NULL: f is smooth. */
-  size_t (*kinks)(const double *p, double *u);
+  size_t (*kinks)(const double *p, double *u, void *user);
   /* Closed-form describing function N(A; p), A >= 0. NULL: numerical
    * projection of `law` split at its kinks. */
-  double (*describing)(double A, const double *p);
+  double (*describing)(double A, const double *p, void *user);
   /* The largest input amplitude at which a limit cycle is looked for by
    * default (input units), e.g. 1.5 rad for a slip angle (< pi/2). */
   double amp_max;
@@ -105,7 +117,7 @@ typedef struct {
  * replaced by gain[j] * u_j(x) (gain[n_nonlin], in the law's units per input
  * unit). Same return convention as shm_rhs_fn. */
 typedef int (*shm_quasi_rhs_fn)(double t, const double *x, double *dx, const double *p,
-                                const double *gain);
+                                const double *gain, void *user);
 
 /* Roles: what a parameter, a state or an output means to the analyses, so
  * that no analysis, command or report section has to know a model's names.
@@ -169,12 +181,12 @@ typedef struct shm_model {
 
   /* Fill derived parameters (flag SHM_PARAM_DERIVED) whose given[i] is 0,
    * from the others; p in SI. NULL if the model has none. */
-  void (*derive)(double *p, const unsigned char *given);
+  void (*derive)(double *p, const unsigned char *given, void *user);
 
   /* Physical consistency beyond per-parameter ranges (p in SI, derived values
    * filled). Return 0 if consistent, else nonzero with a message naming the
    * parameters at fault. NULL: no extra checks. */
-  int (*check)(const double *p, char *msg, size_t msg_len);
+  int (*check)(const double *p, char *msg, size_t msg_len, void *user);
 
   /* Time: rhs, output and switching receive t, so a model may make its
    * operating point depend on time (e.g. `landing`: the speed V(t) falling
@@ -186,23 +198,25 @@ typedef struct shm_model {
   shm_jac_fn jacobian; /* NULL: finite differences */
 
   /* Named outputs y[n_outputs] at a state (e.g. alpha, Fy, Mz). */
-  void (*output)(double t, const double *x, const double *p, unsigned mode, double *y);
+  void (*output)(double t, const double *x, const double *p, unsigned mode, double *y, void *user);
 
   /* Switching surfaces g[n_switch] (zero on the surface), with names. */
   size_t n_switch;
   const char *const *switch_names;
-  void (*switching)(double t, const double *x, const double *p, unsigned mode, double *g);
+  void (*switching)(double t, const double *x, const double *p, unsigned mode, double *g,
+                    void *user);
 
   /* Hybrid models: the mode to continue in after reaching surface `which`
    * (or at the start, which == (size_t)-1), given the state there. It may
    * project x onto the new mode's constraint (e.g. psi_dot = 0 when sticking).
    * NULL: the mode is always 0. */
-  unsigned (*mode_at)(double t, double *x, const double *p, unsigned mode, size_t which);
+  unsigned (*mode_at)(double t, double *x, const double *p, unsigned mode, size_t which,
+                      void *user);
 
   /* The equilibrium whose stability the linear analyses study (x in SI):
    * f(0, x) = 0, e.g. the static stroke and tyre deflections under load.
    * Return 0 on success. NULL: the origin. */
-  int (*equilibrium)(const double *p, double *x);
+  int (*equilibrium)(const double *p, double *x, void *user);
 
   /* The start of a simulation when the user names no state (x in SI): a
    * scenario the parameters describe, e.g. `landing`'s touchdown (tyres
@@ -210,7 +224,7 @@ typedef struct shm_model {
    * (simulate --init) override it. Return 0 on success. NULL: the origin.
    * Analyses that study the equilibrium (limit-cycle, df --compare-sim)
    * start from the equilibrium plus offsets instead. */
-  int (*initial)(const double *p, double *x);
+  int (*initial)(const double *p, double *x, void *user);
 
   /* Static nonlinearities, for describing-function analyses (df.h): the
    * list, and the right-hand side with each replaced by a gain. n_nonlin = 0
@@ -243,7 +257,69 @@ typedef struct shm_model {
   /* Optional extras only this model has (closed forms, its block diagram,
    * published statements to validate against): NULL for none. */
   const struct shm_model_ext *ext;
+
+  /* Passed as the last argument of every callback above (see "Callback
+   * conventions"); NULL for the built-in models. */
+  void *user;
 } shm_model;
+
+/* ---- Plugin models ------------------------------------------------------
+ * A plugin is a shared object that exports two symbols:
+ *
+ *   SHM_PLUGIN_EXPORT const int shm_plugin_abi = SHM_MODEL_ABI;
+ *   SHM_PLUGIN_EXPORT const shm_model *shm_plugin_model(void);
+ *
+ * shm_plugin_abi is the version of this header's descriptor and callback
+ * layout the plugin was compiled against; shimmy loads only its own.
+ * shm_plugin_model returns the descriptor, which (with everything it points
+ * to) must stay valid while the plugin is loaded. Built with e.g.
+ *   cc -shared -fPIC $(pkg-config --cflags shimmy) mygear.c -o mygear.so
+ * the plugin needs no shimmy library at link time: a model is its own
+ * equations (libm at most). */
+#define SHM_MODEL_ABI 1
+
+#define SHM_PLUGIN_ABI_SYMBOL "shm_plugin_abi"
+#define SHM_PLUGIN_MODEL_SYMBOL "shm_plugin_model"
+typedef const shm_model *(*shm_plugin_model_fn)(void);
+
+#if defined(__GNUC__)
+#define SHM_PLUGIN_EXPORT_ __attribute__((visibility("default")))
+#else
+#define SHM_PLUGIN_EXPORT_
+#endif
+#ifdef __cplusplus
+#define SHM_PLUGIN_EXPORT extern "C" SHM_PLUGIN_EXPORT_
+#else
+#define SHM_PLUGIN_EXPORT SHM_PLUGIN_EXPORT_
+#endif
+
+/* Is a --model value a plugin's path rather than a built-in model's name:
+ * it contains a '/' or ends in ".so". */
+int shm_model_is_plugin_path(const char *name);
+
+/* Load the plugin at `path` (dlopen; a path without '/' is taken relative to
+ * the working folder, not searched for), check its ABI version and validate
+ * its descriptor (shm_model_validate). On success *model is the descriptor
+ * and *handle the loaded object, to pass to shm_model_unload once nothing
+ * uses the model any more. On failure SHM_EINVAL with a message naming the
+ * file: not a loadable shared object, no shm_plugin_abi or shm_plugin_model,
+ * another ABI version, or the validation's message. */
+shm_status shm_model_load(const char *path, const shm_model **model, void **handle,
+                          shm_error *err);
+void shm_model_unload(void *handle); /* NULL-safe */
+
+/* The checks every model passes before any analysis uses it (the built-in
+ * ones too): a name, at least one state, rhs; names of states, outputs and
+ * parameters present and unique (states and outputs share the CSV columns);
+ * parameters with a unit, a positive finite to_si, lo <= hi and the default
+ * in its range, derive() where a parameter is derived; the functions behind
+ * every count (output, switching and switch_names, nonlin and rhs_quasi,
+ * each nonlinearity's signal and law); taylor where taylor_switching is
+ * set; each role once, of a known kind, naming a variable of that kind,
+ * with sign +1 or -1. SHM_EINVAL with a message naming the model and the
+ * fault. Roles a command needs are checked by the command (it names the
+ * missing role). */
+shm_status shm_model_validate(const shm_model *m, shm_error *err);
 
 /* The registry. */
 size_t shm_model_count(void);
