@@ -210,7 +210,7 @@ static void test_somieski_plugin(void) {
   const shm_model *s = &shm_model_somieski;
   CHECK(strcmp(m->name, "somieski-plugin") == 0);
   CHECK(m->n_states == s->n_states && m->n_params == s->n_params && m->n_switch == s->n_switch);
-  shm_params *ps = shm_params_create(s);
+  shm_params *ps = shm_params_create(s, &err);
   CHECK_STATUS(shm_params_set(ps, "Md", 20.0, NULL, &err), SHM_OK);
   CHECK_STATUS(shm_params_finish(ps, &err), SHM_OK);
   const double *p = ps->value;
@@ -261,7 +261,7 @@ static void test_freeplay_plugin(void) {
   CHECK_STATUS(shm_model_load(path, &m, &h, &err), SHM_OK);
   if (!h)
     return;
-  shm_params *ps = shm_params_create(m);
+  shm_params *ps = shm_params_create(m, &err);
   CHECK_STATUS(shm_params_set(ps, "beta", 1.0, NULL, &err), SHM_OK); /* deg */
   CHECK_STATUS(shm_params_finish(ps, &err), SHM_OK);
   const double *p = ps->value;
