@@ -61,8 +61,20 @@ static void test_errors(void) {
   CHECK_STATUS(shm_params_assign(ps, "alpha_g=-2", "--set", &err), SHM_ERANGE);
   CHECK_STATUS(shm_params_assign(ps, "k=abc", "--set", &err), SHM_EPARSE);
   CHECK_CONTAINS(err.msg, "'abc' is not a number");
-  CHECK_STATUS(shm_params_assign(ps, "k=1e999", "--set", &err), SHM_EPARSE);
+  CHECK_STATUS(shm_params_assign(ps, "k=1e999", "--set", &err), SHM_ERANGE);
+  CHECK_CONTAINS(err.msg, "out of range");
+  /* 1e-320 is a subnormal double (below DBL_MIN = 2.2e-308): out of range, not "not a number" */
+  CHECK_STATUS(shm_params_assign(ps, "V=1e-320", "--set", &err), SHM_ERANGE);
+  CHECK_CONTAINS(err.msg, "'1e-320' is out of range");
+  CHECK_STATUS(shm_params_assign(ps, "V=0x10", "--set", &err), SHM_EPARSE);
+  CHECK_CONTAINS(err.msg, "hexadecimal");
+  CHECK_STATUS(shm_params_assign(ps, "k=-0x1p3", "--set", &err), SHM_EPARSE);
+  CHECK_CONTAINS(err.msg, "hexadecimal");
+  double v = 1;
+  CHECK(shm_parse_double("-0", &v) == 0 && v == 0 && !signbit(v)); /* -0 reads as 0 */
+  CHECK(shm_parse_double("2.2250738585072014e-308", &v) == 0); /* DBL_MIN itself */
   CHECK_STATUS(shm_params_assign(ps, "k=nan", "--set", &err), SHM_EPARSE);
+  CHECK_CONTAINS(err.msg, "not a finite number");
   CHECK_STATUS(shm_params_assign(ps, "k=inf", "--set", &err), SHM_EPARSE);
   CHECK_STATUS(shm_params_assign(ps, "k", "--set", &err), SHM_EPARSE);
   CHECK_STATUS(shm_params_assign(ps, "=3", "--set", &err), SHM_EPARSE);
@@ -103,6 +115,40 @@ static void test_ini(void) {
   write_file(path, "[parameters]\nV = 50\nthis line has no equals sign\n");
   CHECK_STATUS(shm_params_load_ini(ps, path, &err), SHM_EPARSE);
   CHECK_CONTAINS(err.msg, ":3");
+  /* A comment longer than inih's 200-character line buffer ending in
+   * "V = 80": Debian's inih read the tail as line 3 of a 2-line file. */
+  char text[1200];
+  snprintf(text, sizeof text, "[parameters]\n; %0400d V = 80\nk = -20\n", 0);
+  write_file(path, text);
+  shm_params *fresh = shm_params_create(M);
+  CHECK_STATUS(shm_params_load_ini(fresh, path, &err), SHM_OK);
+  CHECK_CLOSE(fresh->value[SHM_SOM_V], 50, 0, 0); /* the default: the comment set nothing */
+  CHECK_CLOSE(fresh->value[SHM_SOM_K], -20, 0, 0);
+  CHECK_CONTAINS(fresh->source[SHM_SOM_K], ":3");
+  snprintf(text, sizeof text, "[parameters]\nk = -20 ; %0400d V = 80\n", 0);
+  write_file(path, text); /* a long inline comment */
+  CHECK_STATUS(shm_params_load_ini(fresh, path, &err), SHM_OK);
+  CHECK_CLOSE(fresh->value[SHM_SOM_V], 50, 0, 0);
+  snprintf(text, sizeof text, "[parameters]\nk = -%0300d\n", 20);
+  write_file(path, text); /* a NAME = VALUE too long for inih: an error at its line */
+  CHECK_STATUS(shm_params_load_ini(fresh, path, &err), SHM_EPARSE);
+  CHECK_CONTAINS(err.msg, ":2: line longer than 198 characters");
+  write_file(path, "[parameters]\nV = 50\n  80\n"); /* inih: a continuation, V = 80 */
+  CHECK_STATUS(shm_params_load_ini(fresh, path, &err), SHM_EPARSE);
+  CHECK_CONTAINS(err.msg, ":3: an indented line");
+  write_file(path, "[parameters]\nV = 50\nk = -20\nV = 60\n");
+  CHECK_STATUS(shm_params_load_ini(fresh, path, &err), SHM_EPARSE);
+  CHECK_CONTAINS(err.msg, ":4: 'V' given twice (first at line 2)");
+  FILE *f = fopen(path, "wb");
+  fwrite("[parameters]\nV = 5\0" "0\n", 1, 20, f);
+  fclose(f);
+  CHECK_STATUS(shm_params_load_ini(fresh, path, &err), SHM_EPARSE);
+  CHECK_CONTAINS(err.msg, ":2: a NUL byte");
+  shm_params_destroy(fresh);
+  CHECK_STATUS(shm_params_load_ini(ps, "/tmp", &err), SHM_EIO);
+  CHECK_CONTAINS(err.msg, "is a folder");
+  CHECK_STATUS(shm_params_load_ini(ps, "/dev/zero", &err), SHM_EIO);
+  CHECK_CONTAINS(err.msg, "not a regular file");
   remove(path);
   CHECK_STATUS(shm_params_load_ini(ps, path, &err), SHM_EIO);
   CHECK_CONTAINS(err.msg, "cannot open");

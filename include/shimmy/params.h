@@ -67,8 +67,16 @@ double shm_param_to_display(const shm_model *model, size_t i, double si);
 /* The known parameter name closest to `name` (edit distance), or NULL. */
 const char *shm_params_suggest(const shm_model *model, const char *name);
 
-/* Parse a whole finite number (no trailing characters). 0 on success. */
+/* Parse a whole finite decimal number (surrounding blanks allowed, nothing
+ * else): 0 on success, else one of SHM_NUM_* saying what is wrong. Decimal
+ * only: hexadecimal ("0x10"), "inf" and "nan" are refused, as are values a
+ * double cannot hold (|v| > 1.8e308) or holds only without full precision
+ * (subnormal, 0 < |v| < 2.2e-308, or one that underflows to 0). */
+enum { SHM_NUM_SYNTAX = -1, SHM_NUM_RANGE = -2, SHM_NUM_HEX = -3, SHM_NUM_NONFINITE = -4 };
 int shm_parse_double(const char *s, double *out);
+/* The words for a non-zero result of shm_parse_double, to follow the text
+ * ("'0x10' is hexadecimal (...)"). */
+const char *shm_parse_double_problem(int code);
 
 /* Index of parameter `name`, or an SHM_EUNKNOWN error with a suggestion;
  * `what` names the input in the message (e.g. "--set"). */

@@ -24,9 +24,10 @@ static int parse_uz(const shm_model *m, size_t ip, const char *spec, double *uz,
   snprintf(buf, sizeof buf, "%s", spec);
   for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
     double v;
-    if (shm_parse_double(tok, &v) != 0)
-      return cli_error(CLI_USAGE, "--uz %s: '%s' is not a number (%s in %s)", spec, tok,
-                       m->params[ip].name, m->params[ip].unit);
+    const int bad = shm_parse_double(tok, &v);
+    if (bad)
+      return cli_error(CLI_USAGE, "--uz %s: '%s' %s (%s in %s)", spec, tok,
+                       shm_parse_double_problem(bad), m->params[ip].name, m->params[ip].unit);
     if (*n == MAX_UZ)
       return cli_error(CLI_USAGE, "--uz %s: at most %d values", spec, MAX_UZ);
     uz[(*n)++] = shm_param_to_si(m, ip, v);

@@ -52,20 +52,41 @@ void shm_params_destroy(shm_params *ps) {
 
 int shm_parse_double(const char *s, double *out) {
   if (!s)
-    return -1;
+    return SHM_NUM_SYNTAX;
   while (*s == ' ' || *s == '\t')
     s++;
   if (!*s)
-    return -1;
+    return SHM_NUM_SYNTAX;
+  const char *digits = s + (*s == '+' || *s == '-');
+  if (digits[0] == '0' && (digits[1] == 'x' || digits[1] == 'X'))
+    return SHM_NUM_HEX;
   char *end = NULL;
   errno = 0;
   const double v = strtod(s, &end);
   while (end && (*end == ' ' || *end == '\t' || *end == '\r' || *end == '\n'))
     end++;
-  if (end == s || !end || *end != '\0' || errno == ERANGE || !isfinite(v))
-    return -1;
-  *out = v;
+  if (end == s || !end || *end != '\0')
+    return SHM_NUM_SYNTAX;
+  if (!isfinite(v) && errno != ERANGE)
+    return SHM_NUM_NONFINITE; /* "inf", "nan" */
+  /* glibc's strtod: ERANGE for overflow, underflow to 0 and subnormals */
+  if (errno == ERANGE || !isfinite(v) || (v != 0 && !isnormal(v)))
+    return SHM_NUM_RANGE;
+  *out = v == 0 ? 0.0 : v; /* -0 reads as 0 */
   return 0;
+}
+
+const char *shm_parse_double_problem(int code) {
+  switch (code) {
+  case SHM_NUM_RANGE:
+    return "is out of range (a number's magnitude must be 0 or from 2.2e-308 to 1.8e308)";
+  case SHM_NUM_HEX:
+    return "is hexadecimal (numbers are decimal, e.g. 16 or 1.5e-3)";
+  case SHM_NUM_NONFINITE:
+    return "is not a finite number";
+  default:
+    return "is not a number";
+  }
 }
 
 double shm_param_to_si(const shm_model *model, size_t i, double display) {
@@ -192,9 +213,11 @@ shm_status shm_params_assign(shm_params *ps, const char *assignment, const char 
   if (st != SHM_OK)
     return st;
   double v;
-  if (shm_parse_double(eq + 1, &v) != 0)
-    return shm_error_set(err, SHM_EPARSE, "%s %s: '%s' is not a number (%s in %s)", what,
-                         assignment, eq + 1, name, ps->model->params[i].unit);
+  const int bad = shm_parse_double(eq + 1, &v);
+  if (bad)
+    return shm_error_set(err, bad == SHM_NUM_RANGE ? SHM_ERANGE : SHM_EPARSE,
+                         "%s %s: '%s' %s (%s in %s)", what, assignment, eq + 1,
+                         shm_parse_double_problem(bad), name, ps->model->params[i].unit);
   st = shm_param_check_value(ps->model, i, v, err);
   if (st != SHM_OK) {
     char inner[sizeof err->msg];

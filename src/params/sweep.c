@@ -72,6 +72,13 @@ shm_status shm_sweep_parse(const shm_model *model, const char *spec, const char 
     int too_long;
     const size_t nf = split(rest, ':', f, 3, &too_long);
     double a, b, nd;
+    for (size_t k = 0; !too_long && nf == 3 && k < 3; k++) {
+      double ignored;
+      const int bad = shm_parse_double(f[k], &ignored);
+      if (bad && bad != SHM_NUM_SYNTAX)
+        return shm_error_set(err, SHM_EPARSE, "%s %s: '%s' %s", what, spec, f[k],
+                             shm_parse_double_problem(bad));
+    }
     if (too_long || nf != 3 || shm_parse_double(f[0], &a) || shm_parse_double(f[1], &b) ||
         shm_parse_double(f[2], &nd))
       return shm_error_set(err, SHM_EPARSE,
@@ -89,7 +96,11 @@ shm_status shm_sweep_parse(const shm_model *model, const char *spec, const char 
       return shm_error_set(err, SHM_ENOMEM, "%s %s: out of memory", what, spec);
     for (size_t i = 0; i < sw->n; i++) {
       const double s = sw->n == 1 ? 0.0 : (double)i / (double)(sw->n - 1);
-      const double v = i + 1 == sw->n && sw->n > 1 ? b : a + s * (b - a);
+      /* b - a overflows for ends near +-1.8e308: then a(1-s) + b s */
+      const double span = b - a;
+      const double v = i + 1 == sw->n && sw->n > 1 ? b
+                       : isfinite(span)            ? a + s * span
+                                                   : a * (1.0 - s) + b * s;
       sw->value[i] = shm_param_to_si(model, sw->param, v);
     }
   } else {
@@ -105,18 +116,19 @@ shm_status shm_sweep_parse(const shm_model *model, const char *spec, const char 
       char field[64];
       const size_t len = end ? (size_t)(end - s) : strlen(s);
       double v;
+      int bad;
       if (len >= sizeof field) {
         shm_sweep_free(sw);
         return shm_error_set(err, SHM_EPARSE, "%s %s: value too long", what, spec);
       }
       memcpy(field, s, len);
       field[len] = '\0';
-      if (shm_parse_double(field, &v)) {
+      if ((bad = shm_parse_double(field, &v)) != 0) {
         shm_sweep_free(sw);
         return shm_error_set(err, SHM_EPARSE,
-                             "%s %s: '%s' is not a number (expected %s=V1,V2,... in %s or "
+                             "%s %s: '%s' %s (expected %s=V1,V2,... in %s or "
                              "%s=START:STOP:N)",
-                             what, spec, field, name, unit, name);
+                             what, spec, field, shm_parse_double_problem(bad), name, unit, name);
       }
       sw->value[i] = shm_param_to_si(model, sw->param, v);
       sw->n = i + 1;
@@ -140,6 +152,13 @@ shm_status shm_range_parse(const shm_model *model, const char *spec, const char 
   int too_long;
   const size_t nf = split(rest, ':', f, 2, &too_long);
   double a, b;
+  for (size_t k = 0; !too_long && nf == 2 && k < 2; k++) {
+    double ignored;
+    const int bad = shm_parse_double(f[k], &ignored);
+    if (bad && bad != SHM_NUM_SYNTAX)
+      return shm_error_set(err, SHM_EPARSE, "%s %s: '%s' %s", what, spec, f[k],
+                           shm_parse_double_problem(bad));
+  }
   if (too_long || nf != 2 || shm_parse_double(f[0], &a) || shm_parse_double(f[1], &b))
     return shm_error_set(err, SHM_EPARSE, "%s %s: expected %s=MIN:MAX in %s", what, spec, name,
                          model->params[*param].unit);
