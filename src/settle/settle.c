@@ -254,11 +254,16 @@ shm_status shm_settle(const shm_model *model, const double *p, const shm_ode_met
        * motion is linear and tends to the equilibrium. */
       shm_ode_stats stats;
       shm_ode_get_stats(ode, &stats);
-      const double ratio = sS.n >= 2 ? s_amp / (s_amp - sS.diff) : 0.0;
+      /* the ratio needs two amplitudes, its constancy two ratios: before
+       * that nothing is known of the trend (an undefined ratio taken as 0
+       * made a growing motion "decayed" after its first cycle) */
+      const int have_ratio = sS.n >= 2, have_prev = sS.n >= 3;
+      const double ratio = have_ratio ? s_amp / (s_amp - sS.diff) : 0.0;
       const int smooth = stats.switches == switches_at_section;
       switches_at_section = stats.switches;
       /* the decrement 1 - ratio is constant (approaching a cycle it shrinks) */
-      geometric = smooth && ratio < 1.0 && fabs(ratio - prev_ratio) <= 1e-3 * (1.0 - ratio)
+      geometric = smooth && have_prev && ratio < 1.0 &&
+                          fabs(ratio - prev_ratio) <= 1e-3 * (1.0 - ratio)
                       ? geometric + 1 : 0;
       prev_ratio = ratio;
       res->growth_rate = ratio > 0 ? log(ratio) / T : 0.0;
