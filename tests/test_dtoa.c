@@ -20,7 +20,7 @@ static const struct {
   const char *text;
 } known[] = {
     {0x0p+0, "0"},
-    {-0x0p+0, "-0"},
+    {-0x0p+0, "0"}, /* zero is "0" whatever its sign */
     {0x0.0000000000001p-1022, "5e-324"},
     {0x0.0000000000002p-1022, "1e-323"},
     {0x0.0000000000004p-1022, "2e-323"},

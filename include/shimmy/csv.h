@@ -34,7 +34,8 @@ void shm_csv_comment(shm_csv *csv, const char *fmt, ...)
 void shm_csv_provenance(shm_csv *csv, const char *command, const shm_params *ps,
                         const char *settings);
 
-/* Fields of the current row; shm_csv_end_row ends it. */
+/* Fields of the current row; shm_csv_end_row ends it. A number that is not
+ * finite is written as an empty field, and -0 as 0. */
 void shm_csv_str(shm_csv *csv, const char *s);
 void shm_csv_num(shm_csv *csv, double v);
 /* n numbers in a row (the same as n shm_csv_num, with one check for room). */
@@ -56,8 +57,9 @@ void shm_csv_abort(shm_csv *csv);
 
 /* The shortest decimal that reads back as v (closest to v among those);
  * plain notation from 1e-6 to 1e21, exponent form (1.5e-7, 1e+21) outside;
- * buf needs 32 bytes (the longest text is 25). Non-finite values are written as "nan"/"inf"/"-inf"
- * but the analyses never emit them (they report the failure instead). */
+ * buf needs 32 bytes (the longest text is 25). Zero is "0" whatever its sign;
+ * non-finite values are written as "nan"/"inf"/"-inf" (a CSV field gets
+ * nothing for them: shm_csv_num). */
 void shm_format_double(char *buf, size_t len, double v);
 
 /* The parameter table of ps (the CSV of `shimmy params`; path NULL or "-":
@@ -75,7 +77,8 @@ typedef struct {
   char path[1024];
   char tmp[1040];
   FILE *f;
-  int direct; /* writing to path itself (not a regular file) */
+  int direct;    /* writing to path itself (not a regular file) */
+  int temp_slot; /* its entry in the registry of temporaries, 0: none */
 } shm_atomic_file;
 
 shm_status shm_atomic_open(shm_atomic_file *af, const char *path, const char *mode,
@@ -86,6 +89,17 @@ shm_status shm_atomic_reserve(shm_atomic_file *af, const char *path, shm_error *
 const char *shm_atomic_name(const shm_atomic_file *af);
 shm_status shm_atomic_commit(shm_atomic_file *af, shm_error *err);
 void shm_atomic_discard(shm_atomic_file *af);
+
+/* Temporaries on a signal. Every temporary file of shm_atomic_* is in a
+ * process-wide registry from its creation to its commit or discard; a folder
+ * being filled for a later rename (a report's DIR.tmp-XXXXXX) is added with
+ * shm_temp_register_dir (it stays listed: once renamed or removed there is
+ * nothing of that name left to remove). shm_temp_cleanup, for a signal
+ * handler (async-signal-safe: system calls only), removes them all and
+ * finishes a commit already under way (its file is complete), so that no
+ * half-written output is left and an older file of the name stays intact. */
+void shm_temp_register_dir(const char *path);
+void shm_temp_cleanup(void);
 
 #ifdef __cplusplus
 }

@@ -7,6 +7,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <limits.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 int cli_error(int code, const char *fmt, ...) {
@@ -86,6 +88,7 @@ int cli_parse(const cli_command *cmd, int argc, char **argv, cli_common *common,
   memset(args, 0, sizeof *args);
   common->model_name = "somieski";
   *help_requested = 0;
+  unsigned char common_seen[sizeof common_options / sizeof common_options[0]] = {0};
   for (int i = 0; i < argc; i++) {
     const char *a = argv[i];
     if (strncmp(a, "--", 2) != 0)
@@ -116,6 +119,10 @@ int cli_parse(const cli_command *cmd, int argc, char **argv, cli_common *common,
     } else if (eq) {
       return cli_error(CLI_USAGE, "%s: option --%s takes no value", cmd->name, o->name);
     }
+    /* a second --params, --out, ... is an error, not silently the last one */
+    if (is_common && !o->repeatable && common_seen[o - common_options]++ &&
+        strcmp(o->name, "help") != 0)
+      return cli_error(CLI_USAGE, "%s: option --%s given twice", cmd->name, o->name);
     if (is_common && strcmp(o->name, "help") == 0) {
       *help_requested = 1;
     } else if (is_common && strcmp(o->name, "model") == 0) {
@@ -168,8 +175,9 @@ int cli_get_double(const cli_args *args, const char *name, double def, double lo
     return CLI_OK;
   }
   double d;
-  if (shm_parse_double(v, &d) != 0)
-    return cli_error(CLI_USAGE, "--%s %s: expected a number", name, v);
+  const int bad = shm_parse_double(v, &d);
+  if (bad)
+    return cli_error(CLI_USAGE, "--%s %s: '%s' %s", name, v, v, shm_parse_double_problem(bad));
   if (!(d >= lo && d <= hi))
     return cli_error(CLI_USAGE, "--%s %s: expected a value from %g to %g", name, v, lo, hi);
   *out = d;
@@ -236,6 +244,27 @@ int cli_check_plot_path(const char *path) {
 int cli_check_out_path(const char *path) {
   if (!path || strcmp(path, "-") == 0)
     return CLI_OK;
+  if (!*path)
+    return cli_error(CLI_USAGE, "an empty output file name (for standard output, leave the "
+                                "option out or give '-')");
+  struct stat sb;
+  if (stat(path, &sb) == 0 && !S_ISREG(sb.st_mode)) {
+    /* /dev/null, a pipe, a terminal: written directly, so it is its own
+     * writability that counts (a folder is refused when it is opened) */
+    if (!S_ISDIR(sb.st_mode) && access(path, W_OK) != 0)
+      return cli_error(CLI_USAGE, "%s: not writable", path);
+    return CLI_OK;
+  }
+  if (stat(path, &sb) == 0 && (access(path, W_OK) != 0 || !(sb.st_mode & 0222)))
+    return cli_error(CLI_USAGE, "%s: the file is write-protected (not replaced)", path);
+  const char *base = strrchr(path, '/');
+  base = base ? base + 1 : path;
+  /* the file is written to a temporary sibling NAME.tmpXXXXXX first */
+  const size_t name_max = NAME_MAX - (sizeof ".tmp-XXXXXX" - 1); /* or a folder's DIR.tmp-XXXXXX */
+  if (strlen(path) >= 1000 || strlen(base) > name_max)
+    return cli_error(CLI_USAGE, "%.60s...: file name too long (at most %zu characters, and %d "
+                                "for the whole path)",
+                     path, name_max, 999);
   char dir[1024];
   snprintf(dir, sizeof dir, "%s", path);
   char *slash = strrchr(dir, '/');
@@ -245,6 +274,34 @@ int cli_check_out_path(const char *path) {
     snprintf(dir, sizeof dir, ".");
   if (access(dir, W_OK) != 0)
     return cli_error(CLI_USAGE, "%s: folder '%s' does not exist or is not writable", path, dir);
+  return CLI_OK;
+}
+
+/* a and b name the same file: the same text, or the same existing file */
+static int same_file(const char *a, const char *b) {
+  if (strcmp(a, b) == 0)
+    return 1;
+  struct stat sa, sb;
+  return stat(a, &sa) == 0 && stat(b, &sb) == 0 && sa.st_dev == sb.st_dev &&
+         sa.st_ino == sb.st_ino && S_ISREG(sa.st_mode);
+}
+
+int cli_check_outputs(const cli_common *common) {
+  int rc = cli_check_out_path(common->out);
+  if (rc == CLI_OK)
+    rc = cli_check_plot_path(common->plot);
+  if (rc != CLI_OK)
+    return rc;
+  const int out_is_file = common->out && strcmp(common->out, "-") != 0;
+  if (out_is_file && common->plot && same_file(common->out, common->plot))
+    return cli_error(CLI_USAGE, "--out %s and --plot %s: the same file", common->out,
+                     common->plot);
+  if (out_is_file && common->params_file && same_file(common->out, common->params_file))
+    return cli_error(CLI_USAGE, "--out %s: that is the --params file (it would be overwritten)",
+                     common->out);
+  if (common->plot && common->params_file && same_file(common->plot, common->params_file))
+    return cli_error(CLI_USAGE, "--plot %s: that is the --params file (it would be overwritten)",
+                     common->plot);
   return CLI_OK;
 }
 

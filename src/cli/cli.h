@@ -82,8 +82,22 @@ int cli_load_params(const cli_common *common, shm_params **ps);
 /* Check --plot's extension before any work (".svg", ".png", ".pdf"). */
 int cli_check_plot_path(const char *path);
 
-/* Check that --out's folder exists and is writable before any work. */
+/* Check that --out's folder exists and is writable before any work (or, for
+ * an existing non-regular file such as /dev/null, the file itself); an
+ * existing write-protected file, an empty or over-long name are refused. */
 int cli_check_out_path(const char *path);
+
+/* Both checks above, and that --out, --plot and --params are three different
+ * files. Prints and returns CLI_USAGE on the first problem. */
+int cli_check_outputs(const cli_common *common);
+
+/* SIGINT, SIGTERM, SIGHUP (interrupt.c): remove the temporary outputs, say
+ * how far the command got (cli_note_progress), end by the signal. */
+void cli_interrupt_install(void);
+/* How far the command is: `done` of `total` `unit` (a string literal). */
+void cli_note_progress(size_t done, size_t total, const char *unit);
+/* The same as a study's progress callback (unit "points"; never cancels). */
+int cli_progress_note(void *user, size_t done, size_t total);
 
 /* Apply --threads (OpenMP). */
 void cli_apply_threads(const cli_common *common);

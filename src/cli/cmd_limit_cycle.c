@@ -15,6 +15,7 @@
 static int parse_state(const shm_model *m, const char *opt, const char *text, double *x) {
   for (size_t i = 0; i < m->n_states; i++)
     x[i] = 0.0;
+  unsigned char given[SHM_SETTLE_MAX_STATES] = {0};
   char buf[1024];
   snprintf(buf, sizeof buf, "%s", text);
   for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
@@ -26,8 +27,13 @@ static int parse_state(const shm_model *m, const char *opt, const char *text, do
     if (k < 0)
       return cli_error(CLI_USAGE, "--%s %s: model '%s' has no state '%s'", opt, text, m->name,
                        tok);
-    if (shm_parse_double(eq + 1, &x[k]) != 0)
-      return cli_error(CLI_USAGE, "--%s %s: '%s' is not a number", opt, text, eq + 1);
+    if (given[k])
+      return cli_error(CLI_USAGE, "--%s %s: state '%s' given twice", opt, text, tok);
+    given[k] = 1;
+    const int bad = shm_parse_double(eq + 1, &x[k]);
+    if (bad)
+      return cli_error(CLI_USAGE, "--%s %s: '%s' %s", opt, text, eq + 1,
+                       shm_parse_double_problem(bad));
   }
   return CLI_OK;
 }
@@ -147,7 +153,8 @@ static int stream_point(void *user, const shm_cycles_result *r, size_t k) {
 
 static int show_progress(void *user, size_t done, size_t total) {
   lc_stream *s = user;
-  if (s->failed || done <= s->shown)
+  cli_note_progress(done, total, "points");
+  if (!s->show || s->failed || done <= s->shown)
     return 0;
   s->shown = done;
   const int width = 40;
@@ -204,7 +211,7 @@ static int run_limit_cycle(const cli_common *common, const cli_args *args) {
     o.on_point = stream_point;
     o.point_user = &s;
     o.control.threads = common->threads;
-    o.control.progress = s.show ? show_progress : NULL;
+    o.control.progress = show_progress; /* the bar only with s.show */
     o.control.user = &s;
     const shm_status st = shm_cycles_run(ps, &o, &r, &err);
     if (st != SHM_OK)

@@ -3,6 +3,13 @@
 
 static int run_models(const cli_common *common, const cli_args *args) {
   (void)args;
+  /* The list does not depend on them, but --model, --params and --set are
+   * checked as every command checks them: bad input is never ignored. */
+  shm_params *ps;
+  const int rc = cli_load_params(common, &ps);
+  if (rc != CLI_OK)
+    return rc;
+  shm_params_destroy(ps);
   shm_error err;
   shm_csv *csv = shm_csv_open(common->out, &err);
   if (!csv)

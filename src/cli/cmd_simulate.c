@@ -24,6 +24,7 @@ static int parse_init(const shm_model *m, const double *p, const cli_args *args,
   if (rc != 0)
     return cli_error(CLI_FAIL, "--start %s: model '%s' found no %s state", start ? start : "initial",
                      m->name, start ? start : "initial");
+  unsigned char given[64] = {0}; /* a state named twice is an error, not the last one */
   for (size_t a = 0; a < args->n; a++) {
     if (strcmp(args->name[a], "init") != 0)
       continue;
@@ -44,12 +45,28 @@ static int parse_init(const shm_model *m, const double *p, const cli_args *args,
         fprintf(stderr, ")\n");
         return CLI_USAGE;
       }
-      if (shm_parse_double(eq + 1, &x0[k]) != 0)
-        return cli_error(CLI_USAGE, "--init %s: '%s' is not a number (%s in %s)", args->value[a],
-                         eq + 1, tok, m->states[k].unit);
+      if (given[k])
+        return cli_error(CLI_USAGE, "--init %s: state '%s' given twice", args->value[a], tok);
+      given[k] = 1;
+      const int bad = shm_parse_double(eq + 1, &x0[k]);
+      if (bad)
+        return cli_error(CLI_USAGE, "--init %s: '%s' %s (%s in %s)", args->value[a], eq + 1,
+                         shm_parse_double_problem(bad), tok, m->states[k].unit);
     }
   }
   return CLI_OK;
+}
+
+/* The streamed rows, counted for an interruption's message. */
+typedef struct {
+  shm_simulation_csv *w;
+  size_t n, total;
+} sim_stream;
+
+static int stream_sample(double t, const double *x, const double *y, void *user) {
+  sim_stream *s = user;
+  cli_note_progress(++s->n, s->total, "samples");
+  return shm_simulation_csv_sample(t, x, y, s->w);
 }
 
 #define MAX_PLOT_VARS 16
@@ -123,8 +140,9 @@ static int run_simulate(const cli_common *common, const cli_args *args) {
       shm_params_destroy(ps);
       return cli_report(&err);
     }
-    const shm_status st = shm_simulate(m, ps->value, method, &opt, x0, t_end, dt,
-                                       shm_simulation_csv_sample, w, NULL, &err);
+    sim_stream s = {w, 0, (size_t)ceil(t_end / dt) + 1};
+    const shm_status st =
+        shm_simulate(m, ps->value, method, &opt, x0, t_end, dt, stream_sample, &s, NULL, &err);
     if (st != SHM_OK) {
       rc = cli_error(CLI_FAIL, "%s", err.msg[0] ? err.msg : shm_strerror(st));
       shm_simulation_csv_abort(w);

@@ -50,12 +50,11 @@ int main(int argc, char **argv) {
       cli_print_help(cmd);
       return CLI_OK;
     }
-    rc = cli_check_out_path(common.out);
-    if (rc == CLI_OK)
-      rc = cli_check_plot_path(common.plot);
+    rc = cli_check_outputs(&common);
     if (rc != CLI_OK)
       return rc;
     cli_apply_threads(&common);
+    cli_interrupt_install();
     return cmd->run(&common, &args);
   }
   fprintf(stderr, "shimmy: unknown command '%s'\n\n", argv[1]);

@@ -2,11 +2,16 @@
 #include "shimmy/csv.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdarg.h>
+#include <stdatomic.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/syscall.h>
 #include <unistd.h>
 
 /* Rows are laid out in buf and handed to stdio a block at a time: a
@@ -31,8 +36,13 @@ struct shm_csv {
  * finite v into buf[32], without a terminating zero; its length, or -1. */
 int shm_dtoa_shortest(double v, char *buf);
 
-/* The text of v into p[NUM_MAX] (no terminating zero); its length. */
+/* The text of v into p[NUM_MAX] (no terminating zero); its length. Zero of
+ * either sign is "0" (a "-0" only says on which side rounding left it). */
 static size_t format_double(char *p, double v) {
+  if (v == 0) {
+    *p = '0';
+    return 1;
+  }
   if (!isfinite(v)) {
     const char *s = isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
     const size_t n = strlen(s);
@@ -47,6 +57,92 @@ void shm_format_double(char *buf, size_t len, double v) {
   char num[NUM_MAX];
   const size_t n = format_double(num, v);
   snprintf(buf, len, "%.*s", (int)n, num);
+}
+
+/* The registry of temporary outputs (see csv.h). A slot's paths are written
+ * while it is free and published by the release store of its state, so a
+ * signal handler (on whatever thread) that reads the state with acquire sees
+ * them whole; the mutex only orders the writers among themselves. */
+enum { TEMP_FREE, TEMP_FILE, TEMP_DIR, TEMP_COMMITTING };
+#define TEMP_SLOTS 128
+static struct {
+  char tmp[1040], final[1024];
+  _Atomic int state;
+} temp_slot[TEMP_SLOTS];
+static pthread_mutex_t temp_lock = PTHREAD_MUTEX_INITIALIZER;
+
+/* The slot's number + 1, or 0 when the registry is full (the output is then
+ * only not removed on a signal). */
+static int temp_register(const char *tmp, const char *final, int state) {
+  int got = 0;
+  pthread_mutex_lock(&temp_lock);
+  for (int i = 0; i < TEMP_SLOTS && !got; i++)
+    if (atomic_load_explicit(&temp_slot[i].state, memory_order_relaxed) == TEMP_FREE) {
+      snprintf(temp_slot[i].tmp, sizeof temp_slot[i].tmp, "%s", tmp);
+      snprintf(temp_slot[i].final, sizeof temp_slot[i].final, "%s", final);
+      atomic_store_explicit(&temp_slot[i].state, state, memory_order_release);
+      got = i + 1;
+    }
+  pthread_mutex_unlock(&temp_lock);
+  return got;
+}
+
+static void temp_set(int slot, int state) {
+  if (slot > 0)
+    atomic_store_explicit(&temp_slot[slot - 1].state, state, memory_order_release);
+}
+
+/* forget af's temporary (gone or renamed); once only, as slots are reused */
+static void temp_release(shm_atomic_file *af);
+
+void shm_temp_register_dir(const char *path) { (void)temp_register(path, "", TEMP_DIR); }
+
+/* Remove `name` in folder `at` and, if it is a folder, all below it, with
+ * system calls only (no malloc, no stdio: async-signal-safe). Depth-bounded;
+ * symbolic links are removed, not followed. */
+static void remove_tree_at(int at, const char *name, int depth) {
+  if (unlinkat(at, name, 0) == 0 || errno == ENOENT || depth > 8)
+    return;
+  const int fd = openat(at, name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0)
+    return;
+  _Alignas(8) char buf[4096];
+  for (int removed = 1; removed;) { /* passes until one removes nothing */
+    removed = 0;
+    lseek(fd, 0, SEEK_SET);
+    for (long n; (n = syscall(SYS_getdents64, fd, buf, sizeof buf)) > 0;) {
+      for (long off = 0; off < n;) {
+        /* struct linux_dirent64: d_ino, d_off, d_reclen, d_type, d_name */
+        unsigned short reclen;
+        memcpy(&reclen, buf + off + 16, sizeof reclen);
+        const char *entry = buf + off + 19;
+        off += reclen;
+        if (strcmp(entry, ".") == 0 || strcmp(entry, "..") == 0)
+          continue;
+        remove_tree_at(fd, entry, depth + 1);
+        removed = 1;
+      }
+    }
+  }
+  close(fd);
+  unlinkat(at, name, AT_REMOVEDIR);
+}
+
+void shm_temp_cleanup(void) {
+  for (int i = 0; i < TEMP_SLOTS; i++) {
+    const int st = atomic_load_explicit(&temp_slot[i].state, memory_order_acquire);
+    if (st == TEMP_FILE)
+      unlink(temp_slot[i].tmp);
+    else if (st == TEMP_DIR)
+      remove_tree_at(AT_FDCWD, temp_slot[i].tmp, 0);
+    else if (st == TEMP_COMMITTING) /* complete: finish the commit */
+      rename(temp_slot[i].tmp, temp_slot[i].final);
+  }
+}
+
+static void temp_release(shm_atomic_file *af) {
+  temp_set(af->temp_slot, TEMP_FREE);
+  af->temp_slot = 0;
 }
 
 /* The temporary sibling of path, created (fd into *fd), or for a path that
@@ -70,6 +166,7 @@ static shm_status atomic_create(shm_atomic_file *af, const char *path, int *fd,
     af->tmp[0] = '\0';
     return shm_error_set(err, SHM_EIO, "%s: cannot create the file (%s)", path, strerror(errno));
   }
+  af->temp_slot = temp_register(af->tmp, af->path, TEMP_FILE);
   return SHM_OK;
 }
 
@@ -90,6 +187,7 @@ shm_status shm_atomic_open(shm_atomic_file *af, const char *path, const char *mo
     close(fd);
     remove(af->tmp);
     af->tmp[0] = '\0';
+    temp_release(af);
     return shm_error_set(err, SHM_EIO, "%s: cannot open the file (%s)", path, strerror(errno));
   }
   return SHM_OK;
@@ -114,6 +212,7 @@ shm_status shm_atomic_commit(shm_atomic_file *af, shm_error *err) {
       if (af->tmp[0])
         remove(af->tmp);
       af->tmp[0] = '\0';
+      temp_release(af);
       return shm_error_set(err, SHM_EIO, "%s: write error", af->path);
     }
   }
@@ -121,6 +220,8 @@ shm_status shm_atomic_commit(shm_atomic_file *af, shm_error *err) {
     return SHM_OK;
   /* mkstemp creates mode 0600; give the file the usual permissions. */
   (void)chmod(af->tmp, 0644);
+  /* from here a signal finishes the commit instead of removing the file */
+  temp_set(af->temp_slot, TEMP_COMMITTING);
   /* An older file of that name goes first: rename() over an existing file
    * makes ext4 (auto_da_alloc) start writing the new one's data out within
    * the call, ~0.6 ms of the benchmark's ~8 ms (strace -T: 1.0-1.4 ms
@@ -132,6 +233,7 @@ shm_status shm_atomic_commit(shm_atomic_file *af, shm_error *err) {
     const int e = errno;
     remove(af->tmp);
     af->tmp[0] = '\0';
+    temp_release(af);
     return shm_error_set(err, SHM_EIO, "%s: cannot replace the file (%s)", af->path,
                          strerror(e));
   }
@@ -139,10 +241,12 @@ shm_status shm_atomic_commit(shm_atomic_file *af, shm_error *err) {
     const int e = errno;
     remove(af->tmp);
     af->tmp[0] = '\0';
+    temp_release(af);
     return shm_error_set(err, SHM_EIO, "%s: cannot rename into place (%s)", af->path,
                          strerror(e));
   }
   af->tmp[0] = '\0';
+  temp_release(af);
   return SHM_OK;
 }
 
@@ -155,6 +259,7 @@ void shm_atomic_discard(shm_atomic_file *af) {
     remove(af->tmp);
     af->tmp[0] = '\0';
   }
+  temp_release(af);
 }
 
 shm_csv *shm_csv_open(const char *path, shm_error *err) {
@@ -168,6 +273,7 @@ shm_csv *shm_csv_open(const char *path, shm_error *err) {
     csv->len = 0;
     csv->af.f = NULL;
     csv->af.tmp[0] = '\0';
+    csv->af.temp_slot = 0;
   }
   if (!csv) {
     shm_error_set(err, SHM_ENOMEM, "out of memory");
@@ -284,11 +390,18 @@ void shm_csv_str(shm_csv *csv, const char *s) {
   }
 }
 
+/* A CSV field: the number, or nothing for a value that is not finite (no
+ * "inf" or "nan" in any CSV: an empty field is "no value", which every CSV
+ * reader takes as missing; the columns' docs say when a field is empty). */
+static size_t format_field(char *p, double v) {
+  return isfinite(v) ? format_double(p, v) : 0;
+}
+
 void shm_csv_num(shm_csv *csv, double v) {
   char *p = room(csv, 1 + NUM_MAX);
   if (csv->fields++)
     *p++ = ',';
-  p += format_double(p, v);
+  p += format_field(p, v);
   csv->len = (size_t)(p - csv->buf);
 }
 
@@ -301,7 +414,7 @@ void shm_csv_nums(shm_csv *csv, const double *v, size_t n) {
     for (size_t i = 0; i < m; i++) {
       if (csv->fields++)
         *p++ = ',';
-      p += format_double(p, v[done + i]);
+      p += format_field(p, v[done + i]);
     }
     csv->len = (size_t)(p - csv->buf);
     done += m;

@@ -38,8 +38,8 @@ expect_error "Iz must be > 0" "Iz <= 0" -- "$SHIMMY" params --set Iz=-1
 expect_error "delta must be > 0" "delta <= 0" -- "$SHIMMY" params --set delta=0
 expect_error "alpha_g must be > 0" "alpha_g <= 0" -- "$SHIMMY" params --set alpha_g=-1
 expect_error "not a number" "not a number" -- "$SHIMMY" params --set k=ten
-expect_error "not a number" "non-finite" -- "$SHIMMY" params --set k=inf
-expect_error "not a number" "nan" -- "$SHIMMY" params --set k=nan
+expect_error "not a finite number" "non-finite" -- "$SHIMMY" params --set k=inf
+expect_error "not a finite number" "nan" -- "$SHIMMY" params --set k=nan
 expect_error "expected NAME=VALUE" "no =" -- "$SHIMMY" params --set k
 printf '[parameters]\nV = 50\nsigmo = 0.3\n' >"$TMP/bad.ini"
 expect_error "bad.ini:3" "file: unknown name with line" -- "$SHIMMY" params --params "$TMP/bad.ini"

@@ -83,6 +83,6 @@ expect_error "gives no Taylor coefficients" "taylor on a model without them" -- 
 expect_no_file "$TMP/x.csv" "taylor on a model without them"
 expect_error "not for the variational equations" "taylor for continuation" -- "$SHIMMY" continue --param V=5:100 --method taylor
 expect_error "rtol" "bad rtol" -- "$SHIMMY" simulate --rtol 2
-expect_error "expected a number" "rtol not a number" -- "$SHIMMY" simulate --rtol x
+expect_error "'x' is not a number" "rtol not a number" -- "$SHIMMY" simulate --rtol x
 expect_error "given twice" "option twice" -- "$SHIMMY" simulate --dt 0.1 --dt 0.2
 finish

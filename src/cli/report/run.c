@@ -175,6 +175,7 @@ int rep_dir_create(rep_ctx *r) {
   if (!mkdtemp(r->dir))
     return cli_error(CLI_USAGE, "--out %s: cannot create a folder beside it (%s)", r->final_dir,
                      strerror(errno));
+  shm_temp_register_dir(r->dir); /* removed on SIGINT, SIGTERM, SIGHUP */
   return CLI_OK;
 }
 
