@@ -152,7 +152,8 @@ static int parse_options(const cli_common *common, const cli_args *args, const s
   return CLI_OK;
 }
 
-/* The branches that could not be computed, and those that stopped at MX. */
+/* The branches that could not be computed, those that stopped at MX, and
+ * those --max-points cut short. */
 static void warn(const shm_params *ps, const shm_continue_result *r) {
   const shm_model *m = ps->model;
   for (size_t f = 0; f < r->n_failures; f++)
@@ -162,6 +163,12 @@ static void warn(const shm_params *ps, const shm_continue_result *r) {
     if (br->n && br->pt[br->n - 1].type == SHM_PT_MX)
       fprintf(stderr,
               "shimmy: warning: continue: branch %zu stopped at %s = %.10g (labelled MX): %s\n",
+              b + 1, m->params[r->param].name,
+              shm_param_to_display(m, r->param, br->pt[br->n - 1].param), br->stop_reason);
+    else if (br->n && strncmp(br->stop_reason, "reached the maximum", 19) == 0)
+      fprintf(stderr,
+              "shimmy: warning: continue: branch %zu stopped at %s = %.10g, short of the range "
+              "(%s): raise --max-points\n",
               b + 1, m->params[r->param].name,
               shm_param_to_display(m, r->param, br->pt[br->n - 1].param), br->stop_reason);
   }
@@ -178,7 +185,8 @@ static int run_continue(const cli_common *common, const cli_args *args) {
   shm_continue_result *r = NULL;
   shm_error err;
   if (rc == CLI_OK && shm_continue_run(ps, &o, &r, &err) != SHM_OK) {
-    const int no_hopf = strncmp(err.msg, "no Hopf point", 13) == 0;
+    /* the range held none (not: the steps stopped short or jumped over it) */
+    const int no_hopf = strncmp(err.msg, "no Hopf point for", 17) == 0;
     shm_error e = err;
     shm_error_set(&e, err.status, "continue: %s%s", err.msg,
                   no_hopf ? "; widen --param, or use --no-cycles for the equilibria alone" : "");

@@ -69,6 +69,13 @@ static int stream_sample(double t, const double *x, const double *y, void *user)
   return shm_simulation_csv_sample(t, x, y, s->w);
 }
 
+/* A failed integration; the step budget's message gets the option to use. */
+static int simulate_failed(const shm_error *err, shm_status st) {
+  const int stiff = strstr(err->msg, "step budget") != NULL;
+  return cli_error(CLI_FAIL, "%s%s", err->msg[0] ? err->msg : shm_strerror(st),
+                   stiff ? "; try --method cvode" : "");
+}
+
 #define MAX_PLOT_VARS 16
 
 /* --plot-vars NAME,... into CSV column indices (1 + state, or 1 + n_states +
@@ -144,7 +151,7 @@ static int run_simulate(const cli_common *common, const cli_args *args) {
     const shm_status st =
         shm_simulate(m, ps->value, method, &opt, x0, t_end, dt, stream_sample, &s, NULL, &err);
     if (st != SHM_OK) {
-      rc = cli_error(CLI_FAIL, "%s", err.msg[0] ? err.msg : shm_strerror(st));
+      rc = simulate_failed(&err, st);
       shm_simulation_csv_abort(w);
     } else {
       rc = shm_simulation_csv_close(w, &err) == SHM_OK ? CLI_OK : cli_report(&err);
@@ -155,7 +162,7 @@ static int run_simulate(const cli_common *common, const cli_args *args) {
   shm_history *h = NULL;
   const shm_status st = shm_simulate_history(m, ps->value, method, &opt, x0, t_end, dt, &h, &err);
   if (st != SHM_OK)
-    rc = cli_error(CLI_FAIL, "%s", err.msg[0] ? err.msg : shm_strerror(st));
+    rc = simulate_failed(&err, st);
   if (rc == CLI_OK && common->plot)
     rc = n_plot_vars ? plot_simulation_vars(common->plot, m, h->n, h->rows, n_plot_vars, plot_col)
                      : plot_simulation(common->plot, m, h->n, h->rows);

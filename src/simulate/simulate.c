@@ -64,20 +64,37 @@ static int emit(const shm_model_ctx *c, double t, const double *x, double *y,
   return sample ? sample(t, x, y, user) : 0;
 }
 
+/* The run-wide step budget: 1e6 steps, plus 100 per output sample and 1e5
+ * per simulated second (a gear at 50 Hz takes ~1.5e3 steps a second at the
+ * default tolerances, a few per sample). An explicit method on stiff
+ * equations (a damper of k = -1e9 N m s/rad: steps of ~1e-9 s) spends it in
+ * about a second instead of running for minutes. */
+static double step_budget(double t_end, double n_samples) {
+  return 1e6 + 100 * n_samples + 1e5 * t_end;
+}
+
 /* Sample times 0, dt, 2 dt, ... below t_end (computed as i dt, no drift),
- * then t_end itself. Integration: shm_ode with t_stop = t_end. */
+ * then t_end itself. Integration: shm_ode with t_stop = t_end. On running
+ * out of the step budget: SHM_ENOCONV, the time reached in *t_stopped. */
 static shm_status run(shm_ode *ode, shm_model_ctx *c, double *x, double *y, double t_end,
-                      double dt, shm_sample_fn sample, void *user) {
+                      double dt, shm_sample_fn sample, void *user, double *t_stopped) {
   shm_status st = shm_ode_init(ode, 0.0, x, t_end);
   const double n_below = ceil(t_end / dt - 1e-9);
   if (st != SHM_OK)
     return st;
   if (emit(c, 0.0, x, y, sample, user))
     return SHM_OK;
+  const double budget = step_budget(t_end, n_below + 1);
   for (double i = 1; i <= n_below; i++) {
     const double t = i < n_below ? i * dt : t_end;
     if ((st = shm_ode_advance(ode, t, x, NULL)) != SHM_OK)
       return st;
+    shm_ode_stats s;
+    shm_ode_get_stats(ode, &s);
+    if ((double)(s.steps + s.rejected) > budget) {
+      *t_stopped = t;
+      return SHM_ENOCONV;
+    }
     if (emit(c, t, x, y, sample, user))
       return SHM_OK;
   }
@@ -105,8 +122,17 @@ shm_status shm_simulate(const shm_model *model, const double *p, const shm_ode_m
   ctx.mode = shm_model_initial_mode(model, 0.0, x, p);
   shm_model_system(&ctx, &sys);
   shm_ode *ode = shm_ode_create(method, &sys, opt);
-  shm_status st = ode ? run(ode, &ctx, x, x + n, t_end, dt, sample, user) : SHM_ENOMEM;
-  if (st != SHM_OK)
+  double t_stopped = -1;
+  shm_status st =
+      ode ? run(ode, &ctx, x, x + n, t_end, dt, sample, user, &t_stopped) : SHM_ENOMEM;
+  if (st != SHM_OK && t_stopped >= 0)
+    shm_error_set(err, st,
+                  "simulate: stopped at t = %g s of %g s: more than %.3g steps, the run's step "
+                  "budget (%s takes steps this small here: the equations look stiff; a BDF "
+                  "method, cvode, takes far fewer)",
+                  t_stopped, t_end, step_budget(t_end, ceil(t_end / dt - 1e-9) + 1),
+                  shm_ode_method_name(method));
+  else if (st != SHM_OK)
     shm_error_set(err, st, "simulate: %s", ode ? shm_ode_last_error(ode) : "out of memory");
   if (stats && ode)
     shm_ode_get_stats(ode, stats);

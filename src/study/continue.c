@@ -499,25 +499,55 @@ static shm_status nothing_computed(run_t *c, shm_error *err) {
   return shm_error_set(err, SHM_ENOTFOUND, "%s", msg);
 }
 
-/* No Hopf point on the equilibrium branch where one is needed. */
+/* No Hopf point on the equilibrium branch where one is needed. The branch's
+ * own step settings may be why: a branch that stopped short of the range
+ * (--max-points, a step the corrector could not take) or that jumped over a
+ * change of stability without locating it says so, not "stable throughout". */
 static shm_status no_hopf(run_t *c, shm_error *err) {
   const shm_model *m = c->m;
   const shm_branch *eq = &c->r->branch[0];
-  double rmin = HUGE_VAL, rmax = -HUGE_VAL;
+  const size_t ip = c->ip;
+  const char *name = m->params[ip].name, *unit = m->params[ip].unit;
+  double rmin = HUGE_VAL, rmax = -HUGE_VAL, pmin = HUGE_VAL, pmax = -HUGE_VAL;
+  double cross_a = NAN, cross_b = NAN;
   for (size_t k = 0; k < eq->n; k++) {
     rmin = fmin(rmin, eq->pt[k].max_re);
     rmax = fmax(rmax, eq->pt[k].max_re);
+    pmin = fmin(pmin, eq->pt[k].param);
+    pmax = fmax(pmax, eq->pt[k].param);
+    if (k > 0 && isnan(cross_a) && (eq->pt[k - 1].max_re < 0) != (eq->pt[k].max_re < 0)) {
+      cross_a = eq->pt[k - 1].param;
+      cross_b = eq->pt[k].param;
+    }
   }
-  const size_t ip = c->ip;
+  const double lo = shm_param_to_display(m, ip, c->o->lo), hi = shm_param_to_display(m, ip, c->o->hi);
+  const double tol = 1e-9 * (c->o->hi - c->o->lo);
+  const char *what = c->o->has_param2 ? " or Hopf curve" : "";
+  if (eq->n == 0 || pmin > c->o->lo + tol || pmax < c->o->hi - tol)
+    return shm_error_set(err, SHM_ENOTFOUND,
+                         "no Hopf point found, but the equilibrium branch covers only %s from "
+                         "%g to %g of [%g, %g] %s after %zu points (%s): its step settings "
+                         "stopped it (see --ds, --ds-max, --param-scale, --max-points); no "
+                         "periodic orbit%s to continue",
+                         name, eq->n ? shm_param_to_display(m, ip, pmin) : lo,
+                         eq->n ? shm_param_to_display(m, ip, pmax) : lo, lo, hi, unit, eq->n,
+                         eq->stop_reason[0] ? eq->stop_reason : "stopped", what);
+  if (!isnan(cross_a))
+    return shm_error_set(err, SHM_ENOTFOUND,
+                         "no Hopf point located, although max Re(lambda) of the equilibrium "
+                         "changes sign between %s = %g and %g %s: the steps are too coarse to "
+                         "locate it (lower --ds, --ds-max or --param-scale); no periodic "
+                         "orbit%s to continue",
+                         name, shm_param_to_display(m, ip, cross_a),
+                         shm_param_to_display(m, ip, cross_b), unit, what);
   return shm_error_set(err, SHM_ENOTFOUND,
                        "no Hopf point for %s in [%g, %g] %s (max Re(lambda) of the equilibrium "
                        "from %.6g to %.6g 1/s, %s): no periodic orbit%s to continue",
-                       m->params[ip].name, shm_param_to_display(m, ip, c->o->lo),
-                       shm_param_to_display(m, ip, c->o->hi), m->params[ip].unit, rmin, rmax,
+                       name, lo, hi, unit, rmin, rmax,
                        rmax < 0   ? "stable throughout"
                        : rmin > 0 ? "unstable throughout"
                                   : "no complex pair crossing",
-                       c->o->has_param2 ? " or Hopf curve" : "");
+                       what);
 }
 
 shm_status shm_continue_run(const shm_params *ps, const shm_continue_options *o,
