@@ -8,8 +8,11 @@ set -euo pipefail
 
 # The C library's headers come with g++ (libstdc++-dev), BLAS and LAPACK with
 # liblapacke-dev; plplot-driver-cairo draws the PNG and PDF figures.
+# clang, libclang-rt-14-dev (libFuzzer, the sanitizers' runtimes) and
+# libomp-dev (OpenMP for clang): the fuzz targets (make fuzz, make test).
 pkgs=(cmake make gcc g++ pkg-config libsundials-dev liblapacke-dev
-      libplplot-dev plplot-driver-cairo libinih-dev python3)
+      libplplot-dev plplot-driver-cairo libinih-dev python3
+      clang libclang-rt-14-dev libomp-dev)
 for a in "$@"; do
   case "$a" in
     --bench) pkgs+=(python3-scipy python3-numpy auto-07p hyperfine bc time) ;; # bc, time: bench/*.sh

@@ -31,3 +31,8 @@ endforeach()
 # Not under the sanitizers (a minute of real work, slower there).
 add_test(NAME cli_snapshot COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/snapshot/check.sh $<TARGET_FILE:shimmy>)
 set_tests_properties(cli_snapshot PROPERTIES LABELS snapshot)
+
+# libFuzzer targets: only in a clang build with -DSHIMMY_FUZZ=ON (make fuzz).
+if(SHIMMY_FUZZ)
+  add_subdirectory(fuzz)
+endif()
