@@ -2,7 +2,8 @@
  * (models, params, eig): the input's first byte picks the command, the rest,
  * split at newlines, are its arguments (at most 32). Output goes to
  * /dev/null: any --out, --plot or --params the input names is dropped, so a
- * run writes no file. The exit status must be 0, 1 or 2. The CLI's sources
+ * run writes no file; sweeps of more than 1000 points are skipped (the work,
+ * not the parsing, would dominate). The exit status must be 0, 1 or 2. The CLI's sources
  * are compiled in with its main() renamed shimmy_main. */
 #include <stdint.h>
 #include <stdlib.h>
@@ -28,6 +29,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     if (strstr(tok, "out") || strstr(tok, "plot") || strstr(tok, "params") ||
         strstr(tok, "help"))
       continue; /* no files named by the input; no help text */
+    const char *colon = strrchr(tok, ':');
+    if (colon && strtod(colon + 1, NULL) > 1000)
+      return 0; /* a sweep of more than 1000 points: slow work, not a parser's case */
     argv[argc++] = tok;
   }
   argv[argc++] = "--out";
