@@ -9,9 +9,12 @@ set -euo pipefail
 # The C library's headers come with g++ (libstdc++-dev), BLAS and LAPACK with
 # liblapacke-dev; plplot-driver-cairo draws the PNG and PDF figures; python3
 # writes the manual page, man-db reads it back in the install test.
+# clang, libclang-rt-14-dev (libFuzzer, the sanitizers' runtimes) and
+# libomp-dev (OpenMP for clang): the fuzz targets (make fuzz, make test).
 pkgs=(cmake make gcc g++ pkg-config libsundials-dev liblapacke-dev
       libplplot-dev plplot-driver-cairo libinih-dev python3 man-db
-      libopenmpi-dev openmpi-bin) # MPI: optional for the build, `mpirun -n N shimmy batch`
+      libopenmpi-dev openmpi-bin # MPI: optional for the build, `mpirun -n N shimmy batch`
+      clang libclang-rt-14-dev libomp-dev)
 for a in "$@"; do
   case "$a" in
     --bench) pkgs+=(python3-scipy python3-numpy auto-07p hyperfine bc time) ;; # bc, time: bench/*.sh

@@ -54,3 +54,8 @@ if(NOT SHIMMY_SANITIZE)
     ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_COMMAND} ${CMAKE_C_COMPILER})
   set_tests_properties(install_test_install PROPERTIES LABELS install)
 endif()
+
+# libFuzzer targets: only in a clang build with -DSHIMMY_FUZZ=ON (make fuzz).
+if(SHIMMY_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -60,12 +60,11 @@ static int run_main(int argc, char **argv) {
       cli_print_help(cmd);
       return CLI_OK;
     }
-    rc = cli_check_out_path(common.out);
-    if (rc == CLI_OK)
-      rc = cli_check_plot_path(common.plot);
+    rc = cli_check_outputs(&common);
     if (rc != CLI_OK)
       return rc;
     cli_apply_threads(&common);
+    cli_interrupt_install();
     rc = cmd->run(&common, &args);
     /* Bad input with a plugin: the messages name the model, say its file. */
     const shm_model *plugin = cli_loaded_plugin(common.model_name);
