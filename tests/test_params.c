@@ -136,7 +136,7 @@ static void test_ini(void) {
   char text[1200];
   snprintf(text, sizeof text, "[parameters]\n; %0400d V = 80\nk = -20\n", 0);
   write_file(path, text);
-  shm_params *fresh = shm_params_create(M);
+  shm_params *fresh = shm_params_create(M, &err);
   CHECK_STATUS(shm_params_load_ini(fresh, path, &err), SHM_OK);
   CHECK_CLOSE(fresh->value[SHM_SOM_V], 50, 0, 0); /* the default: the comment set nothing */
   CHECK_CLOSE(fresh->value[SHM_SOM_K], -20, 0, 0);

@@ -10,13 +10,11 @@ static int run_models(const cli_common *common, const cli_args *args) {
   const int rc = cli_load_params(common, &ps);
   if (rc != CLI_OK)
     return rc;
+  const shm_model *ps_model = ps->model; /* a plugin stays loaded: the pointer outlives ps */
   shm_params_destroy(ps);
   shm_error err;
   if (common->model_given) {
-    const shm_model *m;
-    const int rc = cli_find_model(common->model_name, &m);
-    if (rc != CLI_OK)
-      return rc;
+    const shm_model *m = ps_model;
     return shm_model_write_csv(m, common->out, &err) == SHM_OK ? CLI_OK : cli_report(&err);
   }
   shm_csv *csv = shm_csv_open(common->out, &err);

@@ -19,7 +19,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     return 0;
   fwrite(data, 1, size, f);
   fclose(f);
-  shm_params *ps = shm_params_create(shm_model_find("somieski"));
+  shm_params *ps = shm_params_create(shm_model_find("somieski"), NULL);
   shm_error err;
   shm_error_clear(&err);
   if (shm_params_load_ini(ps, path, &err) == SHM_OK && shm_params_finish(ps, &err) == SHM_OK)

@@ -22,7 +22,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     abort();
   (void)shm_parse_double_problem(shm_parse_double(text, &v));
   const shm_model *m = shm_model_find("somieski");
-  shm_params *ps = shm_params_create(m);
+  shm_params *ps = shm_params_create(m, NULL);
   shm_error err;
   shm_error_clear(&err);
   (void)shm_params_assign(ps, text, "--set", &err);
