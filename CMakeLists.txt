@@ -50,6 +50,7 @@ set(SHIMMY_DEPS
   PkgConfig::LAPACKE PkgConfig::INIH PkgConfig::PLPLOT
   SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
   OpenMP::OpenMP_C Threads::Threads ${CMAKE_DL_LIBS} m) # dl: plugin models (src/models/plugin.c)
+include(GNUInstallDirs) # CMAKE_INSTALL_INCLUDEDIR below: set before its first use
 set(SHIMMY_PUBLIC_INCLUDES
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
@@ -90,7 +91,6 @@ target_link_libraries(shimmy_internal PUBLIC ${SHIMMY_DEPS})
 
 # The command-line tool: a client of the public API, linked against the
 # shared library; installed, it finds it in ../lib beside its bin/.
-include(GNUInstallDirs)
 file(GLOB SHIMMY_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.c src/cli/report/*.c)
 add_executable(shimmy ${SHIMMY_CLI_SOURCES})
 target_compile_options(shimmy PRIVATE ${SHIMMY_WARNINGS})
