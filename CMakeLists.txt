@@ -118,6 +118,23 @@ endif()
 
 include(cmake/install.cmake)
 
+# The Python package (python/): on by default where /usr/bin/python3 has
+# cffi and numpy (scripts/install-deps.sh installs them); off in the
+# sanitizer build, whose library Python cannot load.
+set(SHIMMY_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python of the package")
+set(SHIMMY_PYTHON_DEFAULT OFF)
+if(NOT SHIMMY_SANITIZE)
+  execute_process(COMMAND ${SHIMMY_PYTHON_EXECUTABLE} -c "import cffi, numpy"
+                  RESULT_VARIABLE SHIMMY_PY_MISSING OUTPUT_QUIET ERROR_QUIET)
+  if(SHIMMY_PY_MISSING EQUAL 0)
+    set(SHIMMY_PYTHON_DEFAULT ON)
+  endif()
+endif()
+option(SHIMMY_PYTHON "Build (and install) the Python package" ${SHIMMY_PYTHON_DEFAULT})
+if(SHIMMY_PYTHON)
+  add_subdirectory(python)
+endif()
+
 enable_testing()
 add_subdirectory(tests)
 

@@ -8,10 +8,13 @@ set -euo pipefail
 
 # The C library's headers come with g++ (libstdc++-dev), BLAS and LAPACK with
 # liblapacke-dev; plplot-driver-cairo draws the PNG and PDF figures; python3
-# writes the manual page, man-db reads it back in the install test.
+# writes the manual page, man-db reads it back in the install test; the
+# python3-* packages build and test the Python package (python/, with
+# /usr/bin/python3).
 pkgs=(cmake make gcc g++ pkg-config libsundials-dev liblapacke-dev
       libplplot-dev plplot-driver-cairo libinih-dev python3 man-db
-      libopenmpi-dev openmpi-bin) # MPI: optional for the build, `mpirun -n N shimmy batch`
+      libopenmpi-dev openmpi-bin
+      python3-dev python3-numpy python3-cffi python3-setuptools python3-pytest) # MPI: optional for the build, `mpirun -n N shimmy batch`
 for a in "$@"; do
   case "$a" in
     --bench) pkgs+=(python3-scipy python3-numpy auto-07p hyperfine bc time) ;; # bc, time: bench/*.sh

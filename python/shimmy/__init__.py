@@ -1,0 +1,29 @@
+"""shimmy: the shimmy analysis of aircraft landing gears from Python.
+
+    import shimmy
+    gear = shimmy.Gear("somieski", k=-10)            # parameters in display units
+    sim = shimmy.simulate(gear, t_end=4, init={"psi": 0.01})
+    ev = shimmy.eig(gear, sweep="V=5:85:81")          # ev.max_re[i] at ev.axes[0][1][i]
+    vc = shimmy.critical(gear)                        # vc.value: the critical speeds [m/s]
+    lc = shimmy.limit_cycles(gear, sweep=["V=20:80:7", "k=-30:-5:6"])  # a (7, 6, 2) map
+
+The functions compute what the command line `shimmy simulate`, `eig`,
+`critical` and `limit-cycle` compute, with the same numbers, and return
+dataclasses of numpy arrays (to_pandas() where pandas is installed). Studies
+release the GIL, run OpenMP threads (threads=) and stop on Ctrl-C with
+KeyboardInterrupt. Bad input raises InputError or ParameterError (both
+ValueError) naming it; a numerical failure ComputationError with the
+library's message."""
+from ._errors import ComputationError, InputError, ParameterError
+from ._gear import Gear, Model, Param, ParamTable, models
+from ._lib import ffi as _ffi, lib as _lib
+from ._simulate import Simulation, methods, simulate
+from ._eig import Eig, eig
+from ._critical import Critical, critical
+from ._cycles import LimitCycles, limit_cycles
+
+__version__ = _ffi.string(_lib.shm_version()).decode()
+
+__all__ = ["ComputationError", "Critical", "Eig", "Gear", "InputError", "LimitCycles", "Model",
+           "Param", "ParamTable", "ParameterError", "Simulation", "critical", "eig",
+           "limit_cycles", "methods", "models", "simulate"]
