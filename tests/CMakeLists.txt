@@ -50,3 +50,16 @@ if(NOT SHIMMY_SANITIZE)
     ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_COMMAND} ${CMAKE_C_COMPILER})
   set_tests_properties(install_test_install PROPERTIES LABELS install)
 endif()
+
+# The Python package's tests (tests/python/*.py, pytest through the Python
+# the package is built for), on the module in build/python.
+if(SHIMMY_PYTHON)
+  file(GLOB SHIMMY_PY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(src ${SHIMMY_PY_TESTS})
+    get_filename_component(name ${src} NAME_WE)
+    add_test(NAME python_${name}
+             COMMAND ${SHIMMY_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${src})
+    set_tests_properties(python_${name} PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SHIMMY_CLI=$<TARGET_FILE:shimmy>;PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+endif()

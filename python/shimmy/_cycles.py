@@ -98,7 +98,10 @@ def limit_cycles(gear, sweep=None, start="both", small=None, large=None, warm=Fa
     strict      True: ComputationError if a point fails; False: see status.
     progress    optional callable(done, total) after points.
 
-    Returns LimitCycles, arrays shaped (n1[, n2], n_starts). Raises
+    Returns LimitCycles, arrays shaped (n1[, n2], n_starts): outcome,
+    section_amp and output_amp (half peak-to-peak, the state's and output's
+    SI units, e.g. rad), omega [rad/s], period [s], t_end [s], growth_rate
+    [1/s], x_final (SI) with a last axis of states. Raises
     InputError (a ValueError) naming a bad argument, ComputationError,
     KeyboardInterrupt on Ctrl-C (the study stops after the running points).
     The GIL is released while it runs."""

@@ -93,8 +93,7 @@ def c_array(ptr, count, dtype):
 def grid(a, shape):
     """Per-point rows in the library's grid order (the first sweep fastest)
     reshaped so that a[i1, i2, ...] is sweep 1's value i1, sweep 2's i2."""
-    tail = a.shape[1:]
-    return np.ascontiguousarray(
-        a.reshape(tuple(reversed(shape)) + tail).transpose(
-            tuple(reversed(range(len(shape)))) + tuple(range(len(shape), a.ndim + len(shape) - 1))))
+    d, tail = len(shape), a.shape[1:]
+    axes = tuple(reversed(range(d))) + tuple(range(d, d + len(tail)))
+    return a.reshape(tuple(reversed(shape)) + tail).transpose(axes).copy()
 

@@ -1,0 +1,45 @@
+"""Shared helpers of the Python package's tests: the command line to compare
+with (SHIMMY_CLI, set by CTest beside PYTHONPATH=build/python) and its CSV."""
+import csv
+import io
+import math
+import os
+import subprocess
+
+import pytest
+
+
+def cli_path():
+    path = os.environ.get("SHIMMY_CLI")
+    if not path:
+        pytest.skip("SHIMMY_CLI (the shimmy command line) is not set")
+    return path
+
+
+def run_cli(*args):
+    """Run `shimmy ARGS --out -` and return the CSV's header and rows (lists of
+    strings), '#' lines left out."""
+    p = subprocess.run([cli_path(), *args, "--out", "-"], capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    lines = [ln for ln in p.stdout.splitlines() if not ln.startswith("#")]
+    rows = list(csv.reader(io.StringIO("\n".join(lines))))
+    return rows[0], rows[1:]
+
+
+def same(cell, value):
+    """A CSV cell and a Python value are the same number, bit for bit (the
+    CSV holds the shortest text that reads back as the double); an empty
+    cell stands for NaN or "none"."""
+    if cell == "":
+        return value is None or (isinstance(value, float) and math.isnan(value))
+    try:
+        x = float(cell)
+    except ValueError:
+        return cell == str(value)
+    v = float(value)
+    return x == v and math.copysign(1, x) == math.copysign(1, v)
+
+
+def assert_same(header, row, values):
+    bad = [(h, c, v) for h, c, v in zip(header, row, values) if not same(c, v)]
+    assert not bad and len(row) == len(values), (bad, row, values)
