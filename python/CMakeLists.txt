@@ -3,7 +3,7 @@
 #   build/python/shimmy            for the tests (PYTHONPATH=build/python);
 #                                  it finds build/libshimmy.so
 #   build/python-install/shimmy    the same, finding libshimmy in the
-#                                  installed libdir; `cmake --install` puts it
+#                                  installed libdir (relative to itself); `cmake --install` puts it
 #                                  into SHIMMY_PYTHON_INSTALL_DIR
 file(GLOB SHIMMY_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shimmy/*.py)
 file(GLOB SHIMMY_PY_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/shimmy/*.h)
@@ -22,13 +22,6 @@ function(shimmy_python_module out rpath stamp)
     VERBATIM)
 endfunction()
 
-shimmy_python_module(${PROJECT_BINARY_DIR}/python $<TARGET_FILE_DIR:libshimmy>
-                     ${PROJECT_BINARY_DIR}/python/.stamp)
-shimmy_python_module(${PROJECT_BINARY_DIR}/python-install ${CMAKE_INSTALL_FULL_LIBDIR}
-                     ${PROJECT_BINARY_DIR}/python-install/.stamp)
-add_custom_target(shimmy_python ALL DEPENDS ${PROJECT_BINARY_DIR}/python/.stamp
-                                            ${PROJECT_BINARY_DIR}/python-install/.stamp)
-
 # Debian's python3 looks in /usr/local/lib/python3.X/dist-packages (and, for
 # its own packages, /usr/lib/python3/dist-packages).
 execute_process(COMMAND ${SHIMMY_PYTHON_EXECUTABLE} -c
@@ -36,6 +29,16 @@ execute_process(COMMAND ${SHIMMY_PYTHON_EXECUTABLE} -c
                 OUTPUT_VARIABLE SHIMMY_PY_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE)
 set(SHIMMY_PYTHON_INSTALL_DIR "lib/python${SHIMMY_PY_VERSION}/dist-packages" CACHE STRING
     "Where cmake --install puts the Python package (relative to the prefix)")
+# The installed module finds libshimmy relative to itself, as bin/shimmy does.
+file(RELATIVE_PATH SHIMMY_PY_TO_LIB
+  ${CMAKE_INSTALL_PREFIX}/${SHIMMY_PYTHON_INSTALL_DIR}/shimmy ${CMAKE_INSTALL_FULL_LIBDIR})
+shimmy_python_module(${PROJECT_BINARY_DIR}/python $<TARGET_FILE_DIR:libshimmy>
+                     ${PROJECT_BINARY_DIR}/python/.stamp)
+shimmy_python_module(${PROJECT_BINARY_DIR}/python-install "$ORIGIN/${SHIMMY_PY_TO_LIB}"
+                     ${PROJECT_BINARY_DIR}/python-install/.stamp)
+add_custom_target(shimmy_python ALL DEPENDS ${PROJECT_BINARY_DIR}/python/.stamp
+                                            ${PROJECT_BINARY_DIR}/python-install/.stamp)
+
 install(DIRECTORY ${PROJECT_BINARY_DIR}/python-install/shimmy
         DESTINATION ${SHIMMY_PYTHON_INSTALL_DIR}
         FILES_MATCHING PATTERN "*.py" PATTERN "*.so"

@@ -25,6 +25,9 @@
 # 4. A CMake project (examples/c/CMakeLists.txt, copied) finds the package
 #    with find_package(shimmy) and CMAKE_PREFIX_PATH=P only, builds the same
 #    programs against shimmy::shimmy, and they print the same numbers.
+# 5. Where the build has the Python package (SHIMMY_PYTHON), the installed one
+#    imports from P's dist-packages, loads P's libshimmy and gives the
+#    critical speed at k = -10 of the closed form above.
 set -euo pipefail
 build=$(cd "$1" && pwd) src=$(cd "$2" && pwd) cmake=$3 cc=$4
 work=$(mktemp -d)
@@ -142,6 +145,23 @@ for ex in simulate critical cycles; do
     bad "no $ex from the CMake project"
   fi
 done
+
+# ---- 5. the Python package -------------------------------------------------------
+pkg=$(ls -d "$prefix"/lib/python3*/dist-packages/shimmy 2>/dev/null || true)
+if [ -n "$pkg" ]; then
+  out=$(cd "$work" && env -u PYTHONPATH -u LD_LIBRARY_PATH PYTHONPATH="$(dirname "$pkg")" \
+        /usr/bin/python3 -c '
+import shimmy
+v = shimmy.critical(shimmy.Gear("somieski", k=-10)).value
+lib = [l.split()[-1] for l in open("/proc/self/maps") if "libshimmy.so" in l][0]
+print(shimmy.__file__, lib, "%.12f" % v[0], len(v))')
+  set -- $out
+  check "python: imports the installed package (got $1)" test "$1" = "$pkg/__init__.py"
+  check "python: loads $prefix/lib/libshimmy.so.$version (got $2)" \
+    test "$(readlink -f "$2")" = "$(readlink -f "$prefix/lib/libshimmy.so.$version")"
+  check "python: critical speed $3 m/s against 20.511049178860 (one crossing: $4)" \
+    close "$3" 20.511049178860 1e-12
+fi
 
 echo "test_install: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
