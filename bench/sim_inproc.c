@@ -9,7 +9,12 @@
  *
  *   double shm_bench_simulate(const char *method, long repeat, double *final3)
  *
- * returns the mean seconds per run (negative on failure) and the final state. */
+ * returns the mean seconds per run (negative on failure) and the final state.
+ *
+ *   double shm_bench_history(long repeat, double *final3)
+ *
+ * the same run through shm_simulate_history (every sample's states and
+ * outputs stored, as the Python package's simulate calls it), taylor. */
 #include <stdlib.h>
 #include <time.h>
 
@@ -34,6 +39,7 @@ static int keep(double t, const double *x, const double *y, void *user) {
 }
 
 double shm_bench_simulate(const char *method_name, long repeat, double *final3);
+double shm_bench_history(long repeat, double *final3);
 
 double shm_bench_simulate(const char *method_name, long repeat, double *final3) {
   const shm_ode_method *method = shm_ode_method_find(method_name ? method_name : "taylor");
@@ -68,6 +74,37 @@ double shm_bench_simulate(const char *method_name, long repeat, double *final3) 
       final3[i] = s.x[SHM_SOM_NSTATES * (s.n - 1) + (size_t)i];
   free(s.x);
   if (rc != SHM_OK || s.n != 4001)
+    return -1;
+  return ((double)(b.tv_sec - a.tv_sec) + 1e-9 * (double)(b.tv_nsec - a.tv_nsec)) /
+         (double)repeat;
+}
+
+double shm_bench_history(long repeat, double *final3) {
+  const shm_model *m = &shm_model_somieski;
+  const double x0[SHM_SOM_NSTATES] = {0.01, 0.0, 0.0};
+  double p[SHM_SOM_NPARAMS];
+  unsigned char given[SHM_SOM_NPARAMS] = {0};
+  if (repeat < 1)
+    return -1;
+  for (size_t i = 0; i < m->n_params; i++)
+    p[i] = m->params[i].def * m->params[i].to_si;
+  m->derive(p, given);
+  shm_ode_options opt;
+  shm_ode_options_default(&opt);
+  shm_error err;
+  shm_status rc = SHM_OK;
+  struct timespec a, b;
+  clock_gettime(CLOCK_MONOTONIC, &a);
+  for (long r = 0; r < repeat && rc == SHM_OK; r++) {
+    shm_history *h = NULL;
+    rc = shm_simulate_history(m, p, shm_ode_method_find("taylor"), &opt, x0, 4.0, 1e-3, &h, &err);
+    if (rc == SHM_OK && final3)
+      for (size_t i = 0; i < SHM_SOM_NSTATES; i++)
+        final3[i] = h->rows[(h->n - 1) * h->width + 1 + i];
+    shm_history_free(h);
+  }
+  clock_gettime(CLOCK_MONOTONIC, &b);
+  if (rc != SHM_OK)
     return -1;
   return ((double)(b.tv_sec - a.tv_sec) + 1e-9 * (double)(b.tv_nsec - a.tv_nsec)) /
          (double)repeat;
