@@ -11,7 +11,8 @@ call, all in one process (imports and loading excluded):
             call from C, the package's floor
   scipy     sim_scipy.rhs with DOP853, the same tolerances and samples
 
-Each time is the best of several batches, as wall time (perf_counter) and
+Each time is the best of several batches (the package's and C's
+alternating), as wall time (perf_counter) and
 CPU time of the process (process_time); the package's overhead is its time
 over C's. On a shared machine the CPU times are the steadier measure."""
 import argparse
@@ -27,17 +28,21 @@ import sim_scipy  # noqa: E402
 from scipy.integrate import solve_ivp  # noqa: E402
 
 
-def best(fn, repeat, batches=7):
-    """min over batches of (wall, cpu) seconds per call of fn()."""
-    fn()
-    walls, cpus = [], []
+def best(fns, repeat, batches=7):
+    """For each fn of the dict fns, min over batches of (wall, cpu) seconds
+    per call; the batches of the different fns alternate, so that a change of
+    the machine's load falls on all of them."""
+    times = {name: ([], []) for name in fns}
+    for fn in fns.values():
+        fn()
     for _ in range(batches):
-        w, c = time.perf_counter(), time.process_time()
-        for _ in range(repeat):
-            fn()
-        walls.append((time.perf_counter() - w) / repeat)
-        cpus.append((time.process_time() - c) / repeat)
-    return min(walls), min(cpus)
+        for name, fn in fns.items():
+            w, c = time.perf_counter(), time.process_time()
+            for _ in range(repeat):
+                fn()
+            times[name][0].append((time.perf_counter() - w) / repeat)
+            times[name][1].append((time.process_time() - c) / repeat)
+    return {name: (min(w), min(c)) for name, (w, c) in times.items()}
 
 
 def main():
@@ -55,14 +60,11 @@ def main():
     if c_hist(1, final) < 0 or list(final) != list(sim.states[-1]):
         raise SystemExit("sim_package: the package and the C call disagree")
     t_eval = np.linspace(0.0, 4.0, 4001)
-    res = {
-        "package": best(lambda: shimmy.simulate(gear, t_end=4, dt=1e-3, init={"psi": 0.01}),
-                        a.repeat),
-        "C": best(lambda: c_hist(1, final), a.repeat),
-        "scipy": best(lambda: solve_ivp(sim_scipy.rhs, (0.0, 4.0), [0.01, 0.0, 0.0],
-                                        method="DOP853", t_eval=t_eval, rtol=1e-8, atol=1e-10),
-                      a.repeat_py, batches=3),
-    }
+    res = best({"package": lambda: shimmy.simulate(gear, t_end=4, dt=1e-3, init={"psi": 0.01}),
+                "C": lambda: c_hist(1, final)}, a.repeat, batches=15)
+    res.update(best({"scipy": lambda: solve_ivp(
+        sim_scipy.rhs, (0.0, 4.0), [0.01, 0.0, 0.0], method="DOP853", t_eval=t_eval, rtol=1e-8,
+        atol=1e-10)}, a.repeat_py, batches=3))
     for name, (w, c) in res.items():
         print("%-8s %9.3f ms wall  %9.3f ms CPU per run" % (name, 1e3 * w, 1e3 * c))
     (pw, pc), (cw, cc), (sw, sc) = res["package"], res["C"], res["scipy"]

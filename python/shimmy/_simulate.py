@@ -9,7 +9,6 @@ from ._errors import InputError
 from ._gear import state_vector
 from ._lib import cstr, ffi, lib, pystr, raise_error
 from ._result import Result
-from ._sweep import c_array
 
 
 @dataclass
@@ -134,11 +133,14 @@ def simulate(gear, t_end=4.0, dt=1e-3, init=None, start="initial", method=None, 
         raise_error(err, st)
     h = out[0]
     try:
-        rows = c_array(h.rows, h.n * h.width, np.float64).reshape(h.n, h.width)
+        # A view of the library's rows, copied column block by column block
+        # into the arrays the result owns (one copy of the samples).
+        rows = np.frombuffer(ffi.buffer(h.rows, h.n * h.width * 8), np.float64).reshape(
+            h.n, h.width)
         ns, no = h.n_states, h.n_outputs
         return Simulation(
-            t=np.ascontiguousarray(rows[:, 0]), states=np.ascontiguousarray(rows[:, 1:1 + ns]),
-            outputs=np.ascontiguousarray(rows[:, 1 + ns:1 + ns + no]),
+            t=rows[:, 0].copy(), states=rows[:, 1:1 + ns].copy(),
+            outputs=rows[:, 1 + ns:1 + ns + no].copy(),
             state_names=gear.states, output_names=gear.outputs, state_units=gear.state_units,
             output_units=gear.output_units, method=pystr(lib.shm_ode_method_name(m)),
             steps=h.stats.steps, rejected=h.stats.rejected, rhs_evals=h.stats.rhs_evals)
