@@ -67,7 +67,7 @@ def main():
         atol=1e-10)}, a.repeat_py, batches=3))
     for name, (w, c) in res.items():
         print("%-8s %9.3f ms wall  %9.3f ms CPU per run" % (name, 1e3 * w, 1e3 * c))
-    (pw, pc), (cw, cc), (sw, sc) = res["package"], res["C"], res["scipy"]
+    (pw, pc), (cw, cc), sc = res["package"], res["C"], res["scipy"][1]
     print("package over C: %+.1f %% wall, %+.1f %% CPU; scipy / package: %.0fx CPU"
           % (100 * (pw / cw - 1), 100 * (pc / cc - 1), sc / pc))
     return 0

@@ -162,9 +162,6 @@ def critical(gear, range=None, solve=None, sweep=None, require_stable=None, scan
             lib.shm_critical_free(r)
 
 
-builtin_range = range
-
-
 def _speed_name(gear):
     """The name of the model's forward-speed parameter (its SHM_ROLE_SPEED),
     or None."""
@@ -180,11 +177,11 @@ def _result(gear, r, sw, strict):
     name = gear.params_name(r.param)
     lo, hi = _disp(gear, r.param, r.lo), _disp(gear, r.param, r.hi)
     if r.question == lib.SHM_CRITICAL_CROSSINGS:
-        for i in builtin_range(r.n_values):
+        for i in range(r.n_values):
             if strict and r.status[i] != lib.SHM_OK:
                 raise ComputationError(pystr(r.message[i]) or pystr(lib.shm_strerror(
                     r.status[i])), status=int(r.status[i]))
-        c = [r.crossing[j] for j in builtin_range(r.n_crossings)]
+        c = [r.crossing[j] for j in range(r.n_crossings)]
         res = Critical(
             "crossings", name, lo, hi,
             value=np.array([_disp(gear, r.param, x.value) for x in c]),
@@ -193,12 +190,12 @@ def _result(gear, r, sw, strict):
             n_unstable_below=np.array([x.n_unstable_below for x in c], dtype=int),
             n_unstable_above=np.array([x.n_unstable_above for x in c], dtype=int),
             change=np.array([pystr(lib.shm_crossing_change(ffi.addressof(r.crossing, j)))
-                             for j in builtin_range(r.n_crossings)], dtype=object))
+                             for j in range(r.n_crossings)], dtype=object))
         if r.has_sweep:
             sname, values = sw.axes[0]
             res.sweep_param, res.sweep_values = sname, values
             owner = np.empty(r.n_crossings)
-            for i in builtin_range(r.n_values):
+            for i in range(r.n_values):
                 owner[r.first[i]:r.first[i + 1]] = values[i]
             res.sweep_value = owner
         return res
@@ -207,7 +204,7 @@ def _result(gear, r, sw, strict):
         raise ComputationError("critical: no value of %s in [%.10g, %.10g] keeps the gear "
                                "stable for every %s in the range" % (name, lo, hi,
                                                                      gear.params_name(p)))
-    ends = [(iv.lo, iv.hi) for iv in (r.interval[j] for j in builtin_range(r.n_intervals))]
+    ends = [(iv.lo, iv.hi) for iv in (r.interval[j] for j in range(r.n_intervals))]
     shape = (len(ends), 2)
 
     def field(f):
