@@ -18,6 +18,7 @@
 #include <stdlib.h>
 #include <time.h>
 
+#include "shimmy/params.h"
 #include "shimmy/simulate.h"
 #include "shimmy/somieski.h"
 
@@ -80,30 +81,30 @@ double shm_bench_simulate(const char *method_name, long repeat, double *final3) 
 }
 
 double shm_bench_history(long repeat, double *final3) {
-  const shm_model *m = &shm_model_somieski;
   const double x0[SHM_SOM_NSTATES] = {0.01, 0.0, 0.0};
-  double p[SHM_SOM_NPARAMS];
-  unsigned char given[SHM_SOM_NPARAMS] = {0};
-  if (repeat < 1)
+  shm_error err;
+  /* The parameter set as the package makes it (defaults, derived values). */
+  shm_params *ps = shm_params_create(&shm_model_somieski, &err);
+  if (!ps || shm_params_finish(ps, &err) != SHM_OK || repeat < 1) {
+    shm_params_destroy(ps);
     return -1;
-  for (size_t i = 0; i < m->n_params; i++)
-    p[i] = m->params[i].def * m->params[i].to_si;
-  m->derive(p, given);
+  }
   shm_ode_options opt;
   shm_ode_options_default(&opt);
-  shm_error err;
   shm_status rc = SHM_OK;
   struct timespec a, b;
   clock_gettime(CLOCK_MONOTONIC, &a);
   for (long r = 0; r < repeat && rc == SHM_OK; r++) {
     shm_history *h = NULL;
-    rc = shm_simulate_history(m, p, shm_ode_method_find("taylor"), &opt, x0, 4.0, 1e-3, &h, &err);
+    rc = shm_simulate_history(ps->model, ps->value, shm_ode_method_find("taylor"), &opt, x0, 4.0,
+                              1e-3, &h, &err);
     if (rc == SHM_OK && final3)
       for (size_t i = 0; i < SHM_SOM_NSTATES; i++)
         final3[i] = h->rows[(h->n - 1) * h->width + 1 + i];
     shm_history_free(h);
   }
   clock_gettime(CLOCK_MONOTONIC, &b);
+  shm_params_destroy(ps);
   if (rc != SHM_OK)
     return -1;
   return ((double)(b.tv_sec - a.tv_sec) + 1e-9 * (double)(b.tv_nsec - a.tv_nsec)) /
