@@ -28,7 +28,8 @@ def run_cli(*args):
 
 def same(cell, value):
     """A CSV cell and a Python value are the same number, bit for bit (the
-    CSV holds the shortest text that reads back as the double); an empty
+    CSV holds the shortest text that reads back as the double, but for the
+    sign of zero, see below); an empty
     cell stands for NaN or "none"."""
     if cell == "":
         return value is None or (isinstance(value, float) and math.isnan(value))
@@ -37,7 +38,9 @@ def same(cell, value):
     except ValueError:
         return cell == str(value)
     v = float(value)
-    return x == v and math.copysign(1, x) == math.copysign(1, v)
+    # A "-0" cell must be -0.0; a "0" cell may stand for either zero (the
+    # CSV writer may print -0.0 as 0).
+    return x == v and (cell.lstrip()[:1] != "-" or math.copysign(1, v) < 0)
 
 
 def assert_same(header, row, values):
