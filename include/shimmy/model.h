@@ -125,6 +125,7 @@ typedef enum {
   SHM_ROLE_TREAD_DAMPING,      /* the tyre's tread-width moment coefficient kappa, N m^2/rad */
   SHM_ROLE_FRICTION_MOMENT,    /* dry (Coulomb) friction moment of the torsional bearing, N m */
   SHM_ROLE_INITIAL_TORSION,    /* initial torsion angle of a scenario start, rad */
+  SHM_ROLE_SATURATION_SLIP,    /* slip angle at which the tyre's side force saturates, deg */
   SHM_ROLE_PARAM_END_,
   /* states */
   SHM_ROLE_TORSION_ANGLE = SHM_ROLE_PARAM_END_ + 1, /* torsion (yaw) angle of the wheel, rad */

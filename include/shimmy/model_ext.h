@@ -67,6 +67,23 @@ struct shm_model_ext {
    * none. */
   size_t n_closed_boundaries;
   const shm_closed_boundary_plane *closed_boundaries;
+
+  /* The report's text of the model's describing-function loop (its block
+   * diagram in words), an HTML paragraph; NULL: none. */
+  const char *df_block_diagram_html;
+
+  /* The report's run of the model's scenario (models with an `initial`
+   * start): the variables drawn (a --plot-vars list), what they are (for the
+   * caption), and the published case as NAME=VALUE assignments separated by
+   * spaces (display units); NULL: the report's defaults. */
+  const char *scenario_plot_vars;
+  const char *scenario_vars_text;
+  const char *scenario_paper_case;
+
+  /* The publication whose statements the report's validation checks for
+   * the model at its defaults (its nominal gear), as a citation; NULL: none
+   * (the validation then compares the methods only). */
+  const char *paper_reference;
 };
 
 /* The model's closed form in the plane of parameters (x, y) (indices), or

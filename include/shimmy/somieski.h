@@ -138,6 +138,10 @@ double shm_somieski_real_boundary_e(const double *p);
 /* The model's extension table (model_ext.h; shm_model_somieski.ext): the
  * closed forms above in the (V, k) and (V, e) planes. */
 extern const struct shm_model_ext shm_somieski_ext;
+/* Its describing-function loop in words (Somieski 1997, Fig. 13) for the
+ * report, and the paper it reproduces (src/models/somieski_paper.c). */
+extern const char shm_somieski_df_diagram_html[];
+extern const char shm_somieski_paper_reference[];
 
 #ifdef __cplusplus
 }

@@ -6,6 +6,7 @@
 
 #include "cli.h"
 #include "shimmy/boundary.h"
+#include "shimmy/study_boundary.h"
 
 /* Parse "NAME=MIN:MAX" for a box axis (SI into lo, hi). An end that sits
  * exactly on an open bound of the parameter's range (V=0 with V > 0) is moved
@@ -27,6 +28,11 @@ typedef struct {
 int cli_plot_boundary(const char *path, const shm_model *m, size_t xp, size_t yp,
                       const double *box, size_t n_fam, const cli_boundary_family *fam,
                       const char *title);
+
+/* The figure of a numerical boundary study's result (every family, labelled
+ * by its value), as `shimmy boundary --plot` draws it. */
+int cli_plot_boundary_study(const char *path, const shm_model *m,
+                            const shm_boundary_study_result *r);
 
 /* Closed-form curves of the figure: n_curves polylines (NaN breaks). */
 typedef struct {

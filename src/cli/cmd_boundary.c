@@ -102,8 +102,8 @@ static void warn_failures(const shm_model *m, const shm_boundary_study_result *r
   }
 }
 
-static int plot_numerical(const char *path, const shm_model *m,
-                          const shm_boundary_study_result *r) {
+int cli_plot_boundary_study(const char *path, const shm_model *m,
+                            const shm_boundary_study_result *r) {
   const size_t nf = r->n_family;
   const double box[4] = {r->x_lo, r->x_hi, r->y_lo, r->y_hi};
   cli_boundary_family *fam = calloc(nf, sizeof *fam);
@@ -208,7 +208,7 @@ static int run_boundary(const cli_common *common, const cli_args *args) {
     warn_failures(ps->model, r);
     if (common->plot)
       rc = r->closed_form ? plot_closed(common->plot, ps->model, r)
-                          : plot_numerical(common->plot, ps->model, r);
+                          : cli_plot_boundary_study(common->plot, ps->model, r);
   }
   if (rc == CLI_OK) {
     shm_error err;

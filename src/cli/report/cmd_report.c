@@ -11,6 +11,8 @@
 #include <time.h>
 
 #include "report.h"
+#include "results.h"
+#include "shimmy/model_ext.h"
 
 static int parse_speeds(const char *v, double *lo, double *hi) {
   const char *colon = v ? strchr(v, ':') : NULL;
@@ -26,9 +28,10 @@ static int parse_speeds(const char *v, double *lo, double *hi) {
   return CLI_OK;
 }
 
-/* Is the gear the paper's: somieski with every value at its default? */
+/* Is the gear the paper's: a model with paper claims (its extension table)
+ * with every value at its default? */
 static int is_nominal(const shm_params *ps) {
-  if (strcmp(ps->model->name, "somieski") != 0)
+  if (!ps->model->ext || !ps->model->ext->paper_reference)
     return 0;
   shm_params *d = shm_params_create(ps->model);
   if (!d)
@@ -44,19 +47,32 @@ static int is_nominal(const shm_params *ps) {
 
 static void find_params(rep_ctx *r) {
   const shm_model *m = r->m;
-  r->has_V = shm_model_param_index(m, "V") >= 0;
-  r->has_k = shm_model_param_index(m, "k") >= 0;
-  r->has_e = shm_model_param_index(m, "e") >= 0;
-  r->has_c = shm_model_param_index(m, "c") >= 0;
-  r->has_sigma = shm_model_param_index(m, "sigma") >= 0;
-  r->has_Fz = shm_model_param_index(m, "Fz") >= 0;
-  const long ik = shm_model_param_index(m, "k");
+  r->iV = shm_model_role(m, SHM_ROLE_SPEED);
+  r->ie = shm_model_role(m, SHM_ROLE_CASTER);
+  r->isigma = shm_model_role(m, SHM_ROLE_RELAXATION_LENGTH);
+  r->iFz = shm_model_role(m, SHM_ROLE_VERTICAL_LOAD);
+  r->ikappa = shm_model_role(m, SHM_ROLE_TREAD_DAMPING);
+  r->iMd = shm_model_role(m, SHM_ROLE_FRICTION_MOMENT);
+  r->ipsi0 = shm_model_role(m, SHM_ROLE_INITIAL_TORSION);
+  /* Damping and stiffness in the paper's sign convention only (report.h). */
+  const shm_role_binding *bk = shm_model_role_binding(m, SHM_ROLE_TORSION_DAMPING);
+  const shm_role_binding *bc = shm_model_role_binding(m, SHM_ROLE_TORSION_STIFFNESS);
+  r->ik = bk && bk->sign < 0 ? shm_model_role(m, SHM_ROLE_TORSION_DAMPING) : -1;
+  r->ic = bc && bc->sign < 0 ? shm_model_role(m, SHM_ROLE_TORSION_STIFFNESS) : -1;
+  r->has_V = r->iV >= 0;
+  r->has_k = r->ik >= 0;
+  r->has_e = r->ie >= 0;
+  r->has_c = r->ic >= 0;
+  r->has_sigma = r->isigma >= 0;
+  r->has_Fz = r->iFz >= 0;
+  const long ik = r->ik;
   r->k = ik >= 0 ? shm_param_to_display(m, (size_t)ik, r->ps->value[ik]) : NAN;
   /* The damping family of Figs. 10-11 and 15-16: 0, k, 2k, 3k, 4k (the
    * paper's 0, -10 ... -40 for the nominal k = -10). */
   const double step = r->has_k && r->k < 0 ? r->k : -10.0;
   r->n_k_family = 5;
-  size_t len = (size_t)snprintf(r->k_family_spec, sizeof r->k_family_spec, "k=");
+  size_t len = (size_t)snprintf(r->k_family_spec, sizeof r->k_family_spec, "%s=",
+                                ik >= 0 ? m->params[ik].name : "k");
   for (size_t i = 0; i < 5; i++) {
     r->k_family[i] = (double)i * step;
     len += (size_t)snprintf(r->k_family_spec + len, sizeof r->k_family_spec - len, "%s%.10g",
@@ -124,9 +140,9 @@ static void toc(const rep_ctx *r, FILE *f) {
         "<li><a href=\"#df\">Describing functions (Figs. 13\u201316)</a></li>\n"
         "<li><a href=\"#continuation\">Continuation</a></li>\n",
         f);
-  if (shm_model_param_index(r->m, "Md") >= 0)
+  if (r->iMd >= 0)
     fputs("<li><a href=\"#friction\">Dry friction</a></li>\n", f);
-  if (!strcmp(r->m->name, "landing"))
+  if (r->m->initial)
     fputs("<li><a href=\"#landing\">Landing run (Fig. 17)</a></li>\n", f);
   fputs("<li><a href=\"#methods\">The methods (Table 2)</a></li>\n"
         "<li><a href=\"#validation\">Validation</a></li>\n</ol></nav>\n",
@@ -142,7 +158,7 @@ static int write_index(rep_ctx *r, const char *body, size_t n_valid, size_t n_ba
     return cli_error(CLI_FAIL, "cannot write %s", path);
   char title[256];
   snprintf(title, sizeof title, "Shimmy report: %s gear%s", r->m->name,
-           r->nominal ? " (Somieski 1997, nominal)" : "");
+           r->nominal ? " (the paper's nominal gear)" : "");
   html_begin(f, title);
   fputs("<h1>", f);
   html_text(f, title);
@@ -200,6 +216,7 @@ static int run_report(const cli_common *common, const cli_args *args) {
   r->m = ps->model;
   r->quiet = cli_get(args, "quiet") != NULL;
   r->nominal = is_nominal(ps);
+  r->res = calloc(1, sizeof *r->res);
   find_params(r);
   const double t0 = rep_now();
   rc = rep_dir_create(r);
@@ -207,11 +224,15 @@ static int run_report(const cli_common *common, const cli_args *args) {
   size_t body_len = 0;
   if (rc == CLI_OK) {
     r->body = open_memstream(&body, &body_len);
-    if (!r->body)
+    if (!r->body || !r->res)
       rc = cli_error(CLI_FAIL, "out of memory");
   }
   if (rc != CLI_OK) {
+    if (r->body)
+      fclose(r->body);
+    free(body);
     rep_dir_discard(r);
+    rep_results_free(r->res);
     shm_params_destroy(ps);
     free(r);
     return rc;
@@ -263,7 +284,7 @@ static int run_report(const cli_common *common, const cli_args *args) {
     char names[512] = "";
     size_t len = 0;
     for (size_t i = 0; i < r->n_runs && len < sizeof names; i++)
-      if (r->run[i].rc != CLI_OK)
+      if (r->run[i].failed)
         len += (size_t)snprintf(names + len, sizeof names - len, "%s%s", len ? ", " : "",
                                 r->run[i].stem);
     fprintf(stderr, "shimmy report: the report was written, but %zu run(s) failed (%s); their "
@@ -271,6 +292,7 @@ static int run_report(const cli_common *common, const cli_args *args) {
             r->n_failed, names[0] ? names : "see above");
     rc = CLI_FAIL;
   }
+  rep_results_free(r->res);
   shm_params_destroy(ps);
   free(r);
   return rc;

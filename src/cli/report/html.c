@@ -74,7 +74,7 @@ void html_begin(FILE *f, const char *title) {
 
 void html_end(FILE *f) { fputs("</body>\n</html>\n", f); }
 
-void html_figure(FILE *f, const char *stem, const char *caption) {
+void html_figure(FILE *f, const char *stem, const char *caption, const char *cmdline) {
   fputs("<figure>\n<img src=\"", f);
   html_text(f, stem);
   fputs(".svg\" alt=\"", f);
@@ -85,7 +85,13 @@ void html_figure(FILE *f, const char *stem, const char *caption) {
   html_text(f, stem);
   fputs(".csv\">", f);
   html_text(f, stem);
-  fputs(".csv</a>.</figcaption>\n</figure>\n", f);
+  fputs(".csv</a>.", f);
+  if (cmdline) {
+    fputs(" Reproduce: <code>", f);
+    html_text(f, cmdline);
+    fputs("</code>", f);
+  }
+  fputs("</figcaption>\n</figure>\n", f);
 }
 
 void html_note(FILE *f, const char *cls, const char *text) {

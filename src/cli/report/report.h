@@ -51,12 +51,13 @@ void html_textf(FILE *f, const char *fmt, ...)
 /* The page head (title, inline CSS) up to <body>; and the end. */
 void html_begin(FILE *f, const char *title);
 void html_end(FILE *f);
-/* A figure: <img src="stem.svg">, its caption, links to the CSV behind it. */
-void html_figure(FILE *f, const char *stem, const char *caption);
+/* A figure: <img src="stem.svg">, its caption, links to the CSV behind it,
+ * and the command line that reproduces it (NULL: none). */
+void html_figure(FILE *f, const char *stem, const char *caption, const char *cmdline);
 /* A plain note box (class "note", "good" or "bad"). */
 void html_note(FILE *f, const char *cls, const char *text);
 
-/* ---- running the commands ---------------------------------------------- */
+/* ---- the studies' runs -------------------------------------------------- */
 
 /* The methods of Table 2, for timing. */
 typedef enum {
@@ -70,15 +71,25 @@ typedef enum {
   REP_M_COUNT
 } rep_method;
 
+/* The `shimmy` command line that reproduces a figure or table: the command,
+ * the gear's --model/--params/--set, the options, --out and --plot. */
+typedef struct {
+  char text[2048];
+  size_t len;
+} rep_cmdline;
+
 #define REP_MAX_RUNS 64
 typedef struct {
   char stem[64];
   char what[200];
   rep_method method;
   double seconds;
-  int rc;
-  char reason[400]; /* a failed run: its last error message (standard error) */
+  int failed;
+  char reason[600];   /* a failed run: the study's error message */
+  char cmdline[2048]; /* the command line that reproduces it */
 } rep_run_rec;
+
+struct rep_results; /* what the studies found, for the later sections (results.h) */
 
 typedef struct rep_ctx {
   const cli_common *common; /* the user's --model, --params, --set */
@@ -87,7 +98,7 @@ typedef struct rep_ctx {
   char final_dir[1024];     /* --out */
   char dir[1100];           /* the temporary folder being filled */
   double v_lo, v_hi;        /* --speeds, m/s */
-  int nominal;              /* somieski at its defaults: the paper's gear */
+  int nominal;              /* the model has paper claims and the gear is at its defaults */
   FILE *body;               /* the sections' HTML (memory stream) */
   rep_run_rec run[REP_MAX_RUNS];
   size_t n_runs, n_failed;
@@ -95,7 +106,11 @@ typedef struct rep_ctx {
   size_t method_runs[REP_M_COUNT];
   int quiet;                /* --quiet: no progress */
 
-  /* What the sections found, for the summary and the later sections. */
+  /* The parameters by role (shm_model_role), -1 where the model has none.
+   * The damping and stiffness count only in the paper's sign convention (the
+   * model stores the negative of the damping, binding sign -1): the report's
+   * ranges (k = -60 ... 10, families 0, k, 2k, ...) are written in it. */
+  long iV, ik, ie, ic, isigma, iFz, ikappa, iMd, ipsi0;
   int has_V, has_k, has_e, has_c, has_sigma, has_Fz;
   double k; /* the gear's k (display units) when has_k */
   size_t n_crit;            /* stability changes in the speed range */
@@ -110,12 +125,38 @@ typedef struct rep_ctx {
   int damping_ok;           /* the damping-needed run found an interval */
   double damping_k_max;     /* the largest k stable over the range */
   size_t n_valid_na;        /* validation rows not checked (n/a, reason given) */
+  struct rep_results *res;  /* the studies' results, kept for the validation */
 } rep_ctx;
 
-/* Run `cmd` with the gear's --model/--params/--set, then `opts` (a NULL-
- * terminated list of command-line words), writing dir/stem.csv and, if
- * `plot`, dir/stem.svg. Records the time under `method`, prints progress.
- * Returns the command's exit code. */
+/* The command line of a run of `command` on the gear: "shimmy COMMAND
+ * --model M [--params F] [--set ...]"; then options; then --out STEM.csv
+ * (and --plot STEM.svg). Words with characters a shell treats specially are
+ * single-quoted. */
+void rep_cmd_start(const rep_ctx *r, rep_cmdline *c, const char *command);
+void rep_cmd_word(rep_cmdline *c, const char *word);
+void rep_cmd_opt(rep_cmdline *c, const char *opt, const char *value);
+void rep_cmd_finish(rep_cmdline *c, const char *stem, int plot);
+
+/* dir/stem.ext into buf. */
+const char *rep_path(const rep_ctx *r, const char *stem, const char *ext, char *buf, size_t len);
+
+/* The gear with extra NAME=VALUE assignments (display units, as --set after
+ * the user's): loaded again from --model/--params/--set, then `sets`, then
+ * finished, so derived parameters follow as on the command line. */
+shm_status rep_params_with(const rep_ctx *r, size_t n_sets, const char *const *sets,
+                           shm_params **out, shm_error *err);
+
+/* Record a finished run (started at t0 = rep_now()): its time under
+ * `method`, its command line, and, if err is not NULL, its failure with the
+ * study's message; prints the progress line. Returns 0 if it succeeded. */
+int rep_done(rep_ctx *r, rep_method method, const char *stem, const char *what,
+             const rep_cmdline *cmd, const shm_error *err, double t0);
+
+/* Run `cmd` (a command of the CLI) with the gear's --model/--params/--set,
+ * then `opts` (a NULL-terminated list of words), writing dir/stem.csv and,
+ * if `plot`, dir/stem.svg; recorded as rep_done does, the reason of a
+ * failure being the command's last line on standard error. For the
+ * analyses that have no library study yet (the simulations). */
 int rep_run(rep_ctx *r, rep_method method, const cli_command *cmd, const char *stem, int plot,
             const char *what, const char *const *opts);
 
@@ -142,6 +183,13 @@ void rep_dir_discard(rep_ctx *r);
 
 /* Does a file dir/name exist? */
 int rep_file_exists(const rep_ctx *r, const char *name);
+
+/* The recorded run of `stem` (the latest), or NULL. */
+const rep_run_rec *rep_find_run(const rep_ctx *r, const char *stem);
+/* A figure of the report: html_figure with the run's command line. */
+void rep_figure(rep_ctx *r, const char *stem, const char *caption);
+/* "Data: STEM.csv (note). Reproduce: COMMAND." for a table's CSV. */
+void rep_data(rep_ctx *r, const char *stem, const char *note);
 
 /* ---- sections ----------------------------------------------------------- */
 

@@ -1,6 +1,8 @@
-/* run.c: running the commands into the report folder (with the gear's
- * options and a timer), progress on standard error, and the folder itself:
- * filled as a temporary sibling, renamed into place when complete. */
+/* run.c: the record of the report's runs (time, the command line that
+ * reproduces each, the study's error message of a failed one), progress on
+ * standard error, the gear with extra assignments, the command-line runs of
+ * the analyses without a library study, and the folder itself: filled as a
+ * temporary sibling, renamed into place when complete. */
 #include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
@@ -34,6 +36,154 @@ void rep_progress(const rep_ctx *r, const char *fmt, ...) {
   vfprintf(stderr, fmt, ap);
   fputc('\n', stderr);
   va_end(ap);
+}
+
+
+/* A word as a shell reads it: plain if made of safe characters, else in
+ * single quotes (a quote inside written '\''). */
+void rep_cmd_word(rep_cmdline *c, const char *word) {
+  int plain = word[0] != '\0';
+  for (const char *s = word; *s && plain; s++)
+    plain = strchr("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789"
+                   "_-+=.,:/@%^",
+                   *s) != NULL;
+  char buf[1024];
+  size_t n = 0;
+  if (plain) {
+    n = (size_t)snprintf(buf, sizeof buf, "%s", word);
+  } else {
+    buf[n++] = '\'';
+    for (const char *s = word; *s && n + 6 < sizeof buf; s++) {
+      if (*s == '\'') {
+        memcpy(buf + n, "'\\''", 4);
+        n += 4;
+      } else {
+        buf[n++] = *s;
+      }
+    }
+    buf[n++] = '\'';
+    buf[n] = '\0';
+  }
+  if (c->len + n + 2 < sizeof c->text)
+    c->len += (size_t)snprintf(c->text + c->len, sizeof c->text - c->len, "%s%s",
+                               c->len ? " " : "", buf);
+}
+
+void rep_cmd_opt(rep_cmdline *c, const char *opt, const char *value) {
+  rep_cmd_word(c, opt);
+  if (value)
+    rep_cmd_word(c, value);
+}
+
+void rep_cmd_start(const rep_ctx *r, rep_cmdline *c, const char *command) {
+  c->len = 0;
+  c->text[0] = '\0';
+  rep_cmd_word(c, "shimmy");
+  rep_cmd_word(c, command);
+  rep_cmd_opt(c, "--model", r->m->name);
+  if (r->common->params_file)
+    rep_cmd_opt(c, "--params", r->common->params_file);
+  for (size_t i = 0; i < r->common->n_sets; i++)
+    rep_cmd_opt(c, "--set", r->common->sets[i]);
+}
+
+void rep_cmd_finish(rep_cmdline *c, const char *stem, int plot) {
+  char name[128];
+  snprintf(name, sizeof name, "%s.csv", stem);
+  rep_cmd_opt(c, "--out", name);
+  if (plot) {
+    snprintf(name, sizeof name, "%s.svg", stem);
+    rep_cmd_opt(c, "--plot", name);
+  }
+}
+
+const char *rep_path(const rep_ctx *r, const char *stem, const char *ext, char *buf, size_t len) {
+  snprintf(buf, len, "%s/%s.%s", r->dir, stem, ext);
+  return buf;
+}
+
+shm_status rep_params_with(const rep_ctx *r, size_t n_sets, const char *const *sets,
+                           shm_params **out, shm_error *err) {
+  *out = NULL;
+  shm_params *ps = shm_params_create(r->m);
+  if (!ps)
+    return shm_error_set(err, SHM_ENOMEM, "out of memory");
+  shm_status st = SHM_OK;
+  if (r->common->params_file)
+    st = shm_params_load_ini(ps, r->common->params_file, err);
+  for (size_t i = 0; st == SHM_OK && i < r->common->n_sets; i++)
+    st = shm_params_assign(ps, r->common->sets[i], "--set", err);
+  for (size_t i = 0; st == SHM_OK && i < n_sets; i++)
+    st = shm_params_assign(ps, sets[i], "--set", err);
+  if (st == SHM_OK)
+    st = shm_params_finish(ps, err);
+  if (st != SHM_OK) {
+    shm_params_destroy(ps);
+    return st;
+  }
+  *out = ps;
+  return SHM_OK;
+}
+
+static void record(rep_ctx *r, rep_method method, const char *stem, const char *what,
+                   const char *cmdline, int failed, const char *reason, double dt) {
+  rep_add_time(r, method, dt);
+  if (r->n_runs < REP_MAX_RUNS) {
+    rep_run_rec *rec = &r->run[r->n_runs++];
+    snprintf(rec->stem, sizeof rec->stem, "%s", stem);
+    snprintf(rec->what, sizeof rec->what, "%s", what);
+    rec->method = method;
+    rec->seconds = dt;
+    rec->failed = failed;
+    snprintf(rec->reason, sizeof rec->reason, "%s", failed ? reason : "");
+    snprintf(rec->cmdline, sizeof rec->cmdline, "%s", cmdline);
+  }
+  if (failed) {
+    r->n_failed++;
+    rep_progress(r, "[%2zu] %-24s FAILED: %s: %s", r->n_runs, stem, what, reason);
+  } else {
+    rep_progress(r, "[%2zu] %-24s %6.2f s  %s", r->n_runs, stem, dt, what);
+  }
+}
+
+int rep_done(rep_ctx *r, rep_method method, const char *stem, const char *what,
+             const rep_cmdline *cmd, const shm_error *err, double t0) {
+  record(r, method, stem, what, cmd ? cmd->text : "", err != NULL,
+         err ? (err->msg[0] ? err->msg : shm_strerror(err->status)) : "", rep_now() - t0);
+  return err != NULL;
+}
+
+const rep_run_rec *rep_find_run(const rep_ctx *r, const char *stem) {
+  for (size_t i = r->n_runs; i-- > 0;)
+    if (!strcmp(r->run[i].stem, stem))
+      return &r->run[i];
+  return NULL;
+}
+
+void rep_figure(rep_ctx *r, const char *stem, const char *caption) {
+  const rep_run_rec *rec = rep_find_run(r, stem);
+  html_figure(r->body, stem, caption, rec && rec->cmdline[0] ? rec->cmdline : NULL);
+}
+
+void rep_data(rep_ctx *r, const char *stem, const char *note) {
+  FILE *f = r->body;
+  fputs("<p>Data: <a href=\"", f);
+  html_text(f, stem);
+  fputs(".csv\">", f);
+  html_text(f, stem);
+  fputs(".csv</a>", f);
+  if (note && note[0]) {
+    fputs(" ", f);
+    html_text(f, note);
+  }
+  fputs(".", f);
+  const rep_run_rec *rec = rep_find_run(r, stem);
+  if (rec && rec->cmdline[0]) {
+    fputs(" Reproduce: <code>", f);
+    html_text(f, rec->cmdline);
+    fputs("</code>", f);
+  }
+  fputs("</p>\n", f);
 }
 
 #define REP_MAX_ARGV 320
@@ -85,8 +235,9 @@ static void capture_end(err_capture *c, char *last, size_t size) {
   c->tmp = NULL;
 }
 
-int rep_run(rep_ctx *r, rep_method method, const cli_command *cmd, const char *stem, int plot,
-            const char *what, const char *const *opts) {
+int rep_run(rep_ctx *r, rep_method method, const cli_command *command, const char *stem,
+            int plot, const char *what, const char *const *opts) {
+  const char *cmd_name = command->name;
   char out[1200], fig[1200];
   snprintf(out, sizeof out, "%s/%s.csv", r->dir, stem);
   snprintf(fig, sizeof fig, "%s/%s.svg", r->dir, stem);
@@ -116,30 +267,23 @@ int rep_run(rep_ctx *r, rep_method method, const cli_command *cmd, const char *s
   const double t0 = rep_now();
   err_capture cap;
   capture_begin(&cap);
-  int rc = cli_parse(cmd, argc, argv, &common, &args, &help);
+  int rc = cli_parse(command, argc, argv, &common, &args, &help);
   if (rc == CLI_OK) {
     common.threads = r->common->threads;
-    rc = cmd->run(&common, &args);
+    rc = command->run(&common, &args);
   }
   char reason[400];
   capture_end(&cap, reason, sizeof reason);
-  const double dt = rep_now() - t0;
-  rep_add_time(r, method, dt);
-  if (r->n_runs < REP_MAX_RUNS) {
-    rep_run_rec *rec = &r->run[r->n_runs++];
-    snprintf(rec->stem, sizeof rec->stem, "%s", stem);
-    snprintf(rec->what, sizeof rec->what, "%s", what);
-    rec->method = method;
-    rec->seconds = dt;
-    rec->rc = rc;
-    snprintf(rec->reason, sizeof rec->reason, "%s", rc != CLI_OK ? reason : "");
-  }
-  if (rc != CLI_OK) {
-    r->n_failed++;
-    rep_progress(r, "[%2zu] %-24s FAILED (exit %d): %s", r->n_runs, stem, rc, what);
-  } else {
-    rep_progress(r, "[%2zu] %-24s %6.2f s  %s", r->n_runs, stem, dt, what);
-  }
+  rep_cmdline cmd;
+  rep_cmd_start(r, &cmd, cmd_name);
+  for (size_t i = 0; opts && opts[i]; i++)
+    rep_cmd_word(&cmd, opts[i]);
+  rep_cmd_finish(&cmd, stem, plot);
+  if (!strncmp(reason, "shimmy: ", 8))
+    memmove(reason, reason + 8, strlen(reason + 8) + 1);
+  if (rc != CLI_OK && !reason[0])
+    snprintf(reason, sizeof reason, "exit status %d (its message is on the standard error)", rc);
+  record(r, method, stem, what, cmd.text, rc != CLI_OK, reason, rep_now() - t0);
   return rc;
 }
 

@@ -1,7 +1,9 @@
 /* sections.c: the analyses of the report, one function per section. Each
- * runs the commands that make its figures and tables (rep_run), reads their
- * CSV back, and writes its HTML into r->body. A gear without an instability
- * in the speed range gets plain statements instead of empty figures. */
+ * runs the studies that make its figures and tables (studies.c), keeps their
+ * results (results.h) and writes its HTML into r->body; the simulations,
+ * which have no library study yet, run as commands (rep_run) and are read
+ * back. A gear without an instability in the speed range gets plain
+ * statements instead of empty figures. Parameters are found by role. */
 #include <math.h>
 #include <omp.h>
 #include <stdarg.h>
@@ -10,6 +12,7 @@
 #include <string.h>
 
 #include "report.h"
+#include "results.h"
 #include "shimmy/linear.h"
 
 /* printf into buf, returning buf (for building option lists). */
@@ -26,14 +29,20 @@ static const char *fmt(char *buf, size_t len, const char *f, ...) {
   return buf;
 }
 
-static double pval(const rep_ctx *r, const char *name) {
-  const long i = shm_model_param_index(r->m, name);
+/* The gear's value of parameter i (display units); NAN for i < 0. */
+static double pval(const rep_ctx *r, long i) {
   return i < 0 ? NAN : shm_param_to_display(r->m, (size_t)i, r->ps->value[i]);
 }
 
-static const char *punit(const rep_ctx *r, const char *name) {
-  const long i = shm_model_param_index(r->m, name);
-  return i < 0 ? "" : r->m->params[i].unit;
+static const char *punit(const rep_ctx *r, long i) { return i < 0 ? "" : r->m->params[i].unit; }
+
+static const char *pname(const rep_ctx *r, long i) { return i < 0 ? "?" : r->m->params[i].name; }
+
+/* A number as the command line takes it: the shortest text that reads back
+ * as the same double. */
+static const char *num(char *buf, size_t len, double v) {
+  shm_format_double(buf, len, v);
+  return buf;
 }
 
 void rep_section(rep_ctx *r, const char *id, const char *title) {
@@ -43,15 +52,9 @@ void rep_section(rep_ctx *r, const char *id, const char *title) {
 }
 
 void rep_failed(rep_ctx *r, const char *stem) {
-  const char *reason = "";
-  for (size_t i = r->n_runs; i-- > 0;)
-    if (!strcmp(r->run[i].stem, stem)) {
-      reason = r->run[i].reason;
-      break;
-    }
-  if (!strncmp(reason, "shimmy: ", 8))
-    reason += 8;
-  char msg[768];
+  const rep_run_rec *rec = rep_find_run(r, stem);
+  const char *reason = rec ? rec->reason : "";
+  char msg[1024];
   if (reason[0])
     snprintf(msg, sizeof msg,
              "The run behind this part (%s) failed, so this part is missing (and any check "
@@ -71,10 +74,9 @@ static int npoints(double lo, double hi, double step, int max) {
   return n < 2 ? 2 : n > max ? max : n;
 }
 
-/* max Re(lambda) at the gear's parameters with one parameter replaced. */
-static double max_re_at(const rep_ctx *r, const char *name, double display) {
+/* max Re(lambda) at the gear's parameters with parameter i replaced. */
+static double max_re_at(const rep_ctx *r, long i, double display) {
   double p[SHM_MAX_PARAMS];
-  const long i = shm_model_param_index(r->m, name);
   if (i >= 0) {
     const size_t idx = (size_t)i;
     const double si = shm_param_to_si(r->m, idx, display);
@@ -94,9 +96,19 @@ static double max_re_at(const rep_ctx *r, const char *name, double display) {
 void sec_parameters(rep_ctx *r) {
   rep_section(r, "parameters", "1. The gear");
   FILE *f = r->body;
-  const char *const opts[] = {NULL};
-  const int rc = rep_run(r, REP_M_PARAMS, &cli_cmd_params, "parameters", 0,
-                         "the parameter table", opts);
+  rep_cmdline cmd;
+  rep_cmd_start(r, &cmd, "params");
+  rep_cmd_finish(&cmd, "parameters", 0);
+  const double t0 = rep_now();
+  char path[1400];
+  shm_error err;
+  const int failed =
+      rep_done(r, REP_M_PARAMS, "parameters", "the parameter table", &cmd,
+               shm_params_write_csv(r->ps, rep_path(r, "parameters", "csv", path, sizeof path),
+                                    &err) == SHM_OK
+                   ? NULL
+                   : &err,
+               t0);
   fprintf(f, "<p>Model <code>");
   html_text(f, r->m->name);
   fprintf(f, "</code>: ");
@@ -105,8 +117,8 @@ void sec_parameters(rep_ctx *r) {
   for (size_t i = 0; i < r->m->n_states; i++)
     html_textf(f, "%s %s [%s]", i ? "," : "", r->m->states[i].name, r->m->states[i].unit);
   fputs(". Values in the units the command line takes (the tyre-law angles in degrees, "
-        "everything else SI). <em>Source</em>: <code>default</code> the model's default "
-        "(for <code>somieski</code>, Table 1 of the paper), <code>derived</code> computed from "
+        "everything else SI). <em>Source</em>: <code>default</code> the model's default, "
+        "<code>derived</code> computed from "
         "the others (formula in the description), <code>FILE:LINE</code> the parameter file, "
         "<code>--set</code> the command line.</p>\n",
         f);
@@ -130,15 +142,15 @@ void sec_parameters(rep_ctx *r) {
     fputs("</td></tr>\n", f);
   }
   fputs("</table>\n", f);
-  if (rc == CLI_OK)
-    fputs("<p>As CSV: <a href=\"parameters.csv\">parameters.csv</a>.</p>\n", f);
+  if (!failed)
+    rep_data(r, "parameters", NULL);
 }
 
 /* ---- eigenvalues, critical speeds, damping needed ----------------------- */
 
 static void describe_crossings(rep_ctx *r) {
   FILE *f = r->body;
-  const double mr_lo = max_re_at(r, "V", r->v_lo);
+  const double mr_lo = max_re_at(r, r->iV, r->v_lo);
   if (r->n_crit == 0) {
     char msg[512];
     if (mr_lo < 0)
@@ -179,60 +191,59 @@ static void describe_crossings(rep_ctx *r) {
 
 static void damping_needed(rep_ctx *r) {
   FILE *f = r->body;
-  char range[96], solve[96];
+  char range[96], solve[96], lo[40], hi[40], kl[40];
   const double klo = fmin(-200.0, 4.0 * r->k);
-  const char *const opts[] = {"--require-stable",
-                              fmt(range, sizeof range, "V=%.17g:%.17g", r->v_lo, r->v_hi),
-                              "--solve", fmt(solve, sizeof solve, "k=%.17g:50", klo), NULL};
-  const int rc = rep_run(r, REP_M_EIG, &cli_cmd_critical, "damping_needed", 0,
-                         "the damping k that keeps the gear stable over the speed range", opts);
+  snprintf(range, sizeof range, "%s=%s:%s", pname(r, r->iV), num(lo, sizeof lo, r->v_lo),
+           num(hi, sizeof hi, r->v_hi));
+  snprintf(solve, sizeof solve, "%s=%s:50", pname(r, r->ik), num(kl, sizeof kl, klo));
+  shm_critical_result *d =
+      rep_critical(r, "damping_needed",
+                   "the damping k that keeps the gear stable over the speed range", 0, NULL,
+                   NULL, range, solve);
+  r->res->damping = d;
   fputs("<h3>Damping needed up to the highest speed</h3>\n", f);
-  rep_table *t = rc == CLI_OK ? rep_table_read(r->dir, "damping_needed") : NULL;
-  if (!t) {
-    if (rc == CLI_FAIL) {
-      r->n_failed--; /* exit 1 here means: no value works */
-      if (r->n_runs && !strcmp(r->run[r->n_runs - 1].stem, "damping_needed"))
-        r->run[r->n_runs - 1].rc = CLI_OK; /* an answer, not a failure */
-      html_textf(f, "No damping k in [%g, 50] N m s/rad keeps the gear stable at every speed up "
-                    "to %g m/s.",
-                 klo, r->v_hi);
-    } else {
-      rep_failed(r, "damping_needed");
-    }
+  if (!d) {
+    rep_failed(r, "damping_needed");
     return;
   }
-  const long cend = rep_col(t, "end"), ck = rep_col(t, "k"), cc = rep_col(t, "critical"),
-             cv = rep_col(t, "critical_V");
+  if (d->n_intervals == 0) {
+    html_textf(f, "No damping k in [%g, 50] N m s/rad keeps the gear stable at every speed up "
+                  "to %g m/s.",
+               klo, r->v_hi);
+    return;
+  }
   fprintf(f, "<p>The values of k searched in [%g, 50] %s for which the gear is stable at every "
              "speed from %g to %g m/s (the ends where a boundary touches, with the speed at "
              "which that damping is critical):</p>\n<table>\n<tr><th>end</th><th>k [%s]</th>"
              "<th>limited by</th></tr>\n",
-          klo, punit(r, "k"), r->v_lo, r->v_hi, punit(r, "k"));
+          klo, punit(r, r->ik), r->v_lo, r->v_hi, punit(r, r->ik));
   r->damping_ok = 0;
-  for (size_t i = 0; i < t->n_rows; i++) {
-    const double k = rep_num(t, i, ck);
-    fputs("<tr><td>", f);
-    html_text(f, rep_str(t, i, cend));
-    fputs("</td><td class=\"n\">", f);
-    html_textf(f, "%.6g", k);
-    fputs("</td><td>", f);
-    if (rep_num(t, i, cc) == 1)
-      html_textf(f, "critical at V = %.5g m/s", rep_num(t, i, cv));
-    else
-      html_text(f, "the end of the search range");
-    fputs("</td></tr>\n", f);
-    if (strcmp(rep_str(t, i, cend), "max") == 0 && (!r->damping_ok || k > r->damping_k_max)) {
-      r->damping_ok = 1;
-      r->damping_k_max = k;
+  const size_t q = d->param, p = d->require_param;
+  for (size_t i = 0; i < d->n_intervals; i++)
+    for (int end = 0; end < 2; end++) {
+      const shm_stable_end *e = end ? &d->interval[i].hi : &d->interval[i].lo;
+      const double k = shm_param_to_display(r->m, q, e->q);
+      fputs("<tr><td>", f);
+      html_text(f, end ? "max" : "min");
+      fputs("</td><td class=\"n\">", f);
+      html_textf(f, "%.6g", k);
+      fputs("</td><td>", f);
+      if (e->critical)
+        html_textf(f, "critical at V = %.5g m/s", shm_param_to_display(r->m, p, e->p));
+      else
+        html_text(f, "the end of the search range");
+      fputs("</td></tr>\n", f);
+      if (end && (!r->damping_ok || k > r->damping_k_max)) {
+        r->damping_ok = 1;
+        r->damping_k_max = k;
+      }
     }
-  }
   fputs("</table>\n", f);
   if (r->damping_ok)
     fprintf(f, "<p>So a damping of k &le; %.5g %s keeps the gear stable up to %g m/s "
                "(the gear has k = %g).</p>\n",
-            r->damping_k_max, punit(r, "k"), r->v_hi, r->k);
-  fputs("<p>Data: <a href=\"damping_needed.csv\">damping_needed.csv</a>.</p>\n", f);
-  rep_table_free(t);
+            r->damping_k_max, punit(r, r->ik), r->v_hi, r->k);
+  rep_data(r, "damping_needed", NULL);
 }
 
 void sec_linear(rep_ctx *r) {
@@ -248,70 +259,65 @@ void sec_linear(rep_ctx *r) {
         "positive real part means the straight run is unstable: shimmy starts from any small "
         "disturbance.</p>\n",
         f);
-  char sweep[96], sweep2[96], range[96];
-  const char *const o1[] = {
-      "--sweep",
-      fmt(sweep, sizeof sweep, "V=%.17g:%.17g:%d", r->v_lo, r->v_hi,
-          npoints(r->v_lo, r->v_hi, 0.5, 401)),
-      NULL};
-  int rc = rep_run(r, REP_M_EIG, &cli_cmd_eig, "eig_vs_V", 1, "eigenvalues against V", o1);
+  char sweep[96], sweep2[96], range[96], lo[40], hi[40];
+  num(lo, sizeof lo, r->v_lo);
+  num(hi, sizeof hi, r->v_hi);
+  snprintf(sweep, sizeof sweep, "%s=%s:%s:%d", pname(r, r->iV), lo, hi,
+           npoints(r->v_lo, r->v_hi, 0.5, 401));
+  const char *s1[] = {sweep};
+  shm_eig_sweep_result *e = rep_eig(r, "eig_vs_V", "eigenvalues against V", 0, NULL, 1, s1, 1);
+  r->res->eig_V = e;
   r->unstable_somewhere = 0;
-  if (rc == CLI_OK) {
-    rep_table *t = rep_table_read(r->dir, "eig_vs_V");
-    const long cs = rep_col(t, "stable");
-    for (size_t i = 0; t && i < t->n_rows; i++)
-      if (rep_num(t, i, cs) == 0)
+  if (e) {
+    for (size_t i = 0; i < e->n_points; i++)
+      if (e->stable[i] == 0)
         r->unstable_somewhere = 1;
-    rep_table_free(t);
     char cap[256];
     snprintf(cap, sizeof cap,
              "Fig. 3a. Real and imaginary parts of the eigenvalues against V at the gear's "
              "parameters%s%.6g %s%s.",
-             r->has_k ? " (k = " : "", r->has_k ? r->k : 0.0, r->has_k ? punit(r, "k") : "",
+             r->has_k ? " (k = " : "", r->has_k ? r->k : 0.0, r->has_k ? punit(r, r->ik) : "",
              r->has_k ? ")" : "");
-    html_figure(f, "eig_vs_V", cap);
+    rep_figure(r, "eig_vs_V", cap);
   } else {
     rep_failed(r, "eig_vs_V");
   }
 
   /* Critical speeds. */
-  const char *const o2[] = {"--range", fmt(range, sizeof range, "V=%.17g:%.17g", r->v_lo, r->v_hi),
-                            NULL};
-  rc = rep_run(r, REP_M_EIG, &cli_cmd_critical, "critical_speeds", 0,
-               "critical speeds (crossings of the imaginary axis)", o2);
+  snprintf(range, sizeof range, "%s=%s:%s", pname(r, r->iV), lo, hi);
+  shm_critical_result *c = rep_critical(r, "critical_speeds",
+                                        "critical speeds (crossings of the imaginary axis)", 0,
+                                        NULL, range, NULL, NULL);
+  r->res->crit = c;
   fputs("<h3>Critical speeds</h3>\n", f);
   r->n_crit = 0;
-  if (rc == CLI_OK) {
-    rep_table *t = rep_table_read(r->dir, "critical_speeds");
-    const long cv = rep_col(t, "V"), co = rep_col(t, "omega"), cc = rep_col(t, "change");
-    for (size_t i = 0; t && i < t->n_rows && r->n_crit < 16; i++) {
-      r->crit_V[r->n_crit] = rep_num(t, i, cv);
-      r->crit_omega[r->n_crit] = rep_num(t, i, co);
-      snprintf(r->crit_change[r->n_crit], sizeof r->crit_change[0], "%s", rep_str(t, i, cc));
+  if (c) {
+    for (size_t i = 0; i < c->n_crossings && r->n_crit < 16; i++) {
+      r->crit_V[r->n_crit] = shm_param_to_display(r->m, c->param, c->crossing[i].value);
+      r->crit_omega[r->n_crit] = c->crossing[i].omega;
+      snprintf(r->crit_change[r->n_crit], sizeof r->crit_change[0], "%s",
+               shm_crossing_change(&c->crossing[i]));
       r->n_crit++;
     }
-    rep_table_free(t);
     describe_crossings(r);
-    fputs("<p>Data: <a href=\"critical_speeds.csv\">critical_speeds.csv</a> (bordered Newton "
-          "on det(J) and the Hurwitz determinant, from a scan of the range).</p>\n",
-          f);
+    rep_data(r, "critical_speeds", "(bordered Newton on det(J) and the Hurwitz determinant, "
+                                   "from a scan of the range)");
   } else {
     rep_failed(r, "critical_speeds");
   }
-  r->unstable_at_V = max_re_at(r, "V", pval(r, "V")) > 0;
+  r->unstable_at_V = max_re_at(r, r->iV, pval(r, r->iV)) > 0;
 
   if (r->has_e) {
-    const char *const o3[] = {
-        "--sweep",
-        fmt(sweep, sizeof sweep, "V=%.17g:%.17g:%d", r->v_lo, r->v_hi,
-            npoints(r->v_lo, r->v_hi, 1.0, 121)),
-        "--sweep", fmt(sweep2, sizeof sweep2, "e=-0.5:0.5:101"), NULL};
-    rc = rep_run(r, REP_M_EIG, &cli_cmd_eig, "eig_V_e", 1, "unstable region in the V-e plane",
-                 o3);
-    if (rc == CLI_OK)
-      html_figure(f, "eig_V_e",
-                  "Fig. 3b. Largest real part of the eigenvalues over the (V, e) plane, the "
-                  "unstable region (max Re \u03bb > 0) inside its zero contour.");
+    snprintf(sweep, sizeof sweep, "%s=%s:%s:%d", pname(r, r->iV), lo, hi,
+             npoints(r->v_lo, r->v_hi, 1.0, 121));
+    snprintf(sweep2, sizeof sweep2, "%s=-0.5:0.5:101", pname(r, r->ie));
+    const char *s2[] = {sweep, sweep2};
+    r->res->eig_Ve =
+        rep_eig(r, "eig_V_e", "unstable region in the V-e plane", 0, NULL, 2, s2, 1);
+    if (r->res->eig_Ve)
+      rep_figure(r, "eig_V_e",
+                 "Fig. 3b. Largest real part of the eigenvalues over the (V, e) plane, the "
+                 "unstable region (max Re \u03bb > 0) inside its zero contour.");
     else
       rep_failed(r, "eig_V_e");
   }
@@ -321,16 +327,17 @@ void sec_linear(rep_ctx *r) {
 
 /* ---- stability boundaries ------------------------------------------------ */
 
-static void boundary_run(rep_ctx *r, const char *stem, const char *y, const char *family,
-                         const char *cap) {
-  char x[96];
-  const char *const o[] = {"--x", fmt(x, sizeof x, "V=%.17g:%.17g", r->v_lo, r->v_hi),
-                           "--y", y, "--family", family, NULL};
-  const int rc = rep_run(r, REP_M_BOUNDARY, &cli_cmd_boundary, stem, 1, cap, o);
-  if (rc == CLI_OK)
-    html_figure(r->body, stem, cap);
+static shm_boundary_study_result *boundary_run(rep_ctx *r, const char *stem, const char *y,
+                                               const char *family, const char *cap) {
+  char x[96], lo[40], hi[40];
+  snprintf(x, sizeof x, "%s=%s:%s", pname(r, r->iV), num(lo, sizeof lo, r->v_lo),
+           num(hi, sizeof hi, r->v_hi));
+  shm_boundary_study_result *b = rep_boundary(r, stem, cap, x, y, family, 0, 1);
+  if (b)
+    rep_figure(r, stem, cap);
   else
     rep_failed(r, stem);
+  return b;
 }
 
 void sec_boundaries(rep_ctx *r) {
@@ -347,30 +354,34 @@ void sec_boundaries(rep_ctx *r) {
         "ticks point to the unstable side. One curve set per value of a third parameter (the "
         "family), around the gear's own value.</p>\n",
         f);
-  char y[96], fam[160];
+  char y[96], fam[160], kl[40];
   if (r->has_e && r->has_c) {
-    const double c = pval(r, "c");
-    fmt(fam, sizeof fam, "c=%.10g,%.10g,%.10g", 0.5 * c, c, 1.5 * c);
-    boundary_run(r, "boundary_V_e_c", "e=-0.5:0.5", fam,
-                 "Fig. 4. Stability boundaries in the (V, e) plane, family c (torsional "
-                 "stiffness).");
+    const double c = pval(r, r->ic);
+    snprintf(y, sizeof y, "%s=-0.5:0.5", pname(r, r->ie));
+    snprintf(fam, sizeof fam, "%s=%.10g,%.10g,%.10g", pname(r, r->ic), 0.5 * c, c, 1.5 * c);
+    r->res->bnd_Ve_c = boundary_run(r, "boundary_V_e_c", y, fam,
+                                    "Fig. 4. Stability boundaries in the (V, e) plane, family c "
+                                    "(torsional stiffness).");
   }
   const double klo = fmin(-60.0, 1.5 * r->k);
-  fmt(y, sizeof y, "k=%.17g:10", klo);
+  snprintf(y, sizeof y, "%s=%s:10", pname(r, r->ik), num(kl, sizeof kl, klo));
   if (r->has_sigma) {
-    const double s = pval(r, "sigma");
-    fmt(fam, sizeof fam, "sigma=%.10g,%.10g,%.10g,%.10g,%.10g", s / 6, s / 3, 2 * s / 3, s,
-        4 * s / 3);
-    boundary_run(r, "boundary_V_k_sigma", y, fam,
-                 "Fig. 5. Stability boundaries in the (V, k) plane, family \u03c3 (relaxation "
-                 "length): stable below each curve.");
+    const double s = pval(r, r->isigma);
+    snprintf(fam, sizeof fam, "%s=%.10g,%.10g,%.10g,%.10g,%.10g", pname(r, r->isigma), s / 6,
+             s / 3, 2 * s / 3, s, 4 * s / 3);
+    r->res->bnd_Vk_sigma =
+        boundary_run(r, "boundary_V_k_sigma", y, fam,
+                     "Fig. 5. Stability boundaries in the (V, k) plane, family \u03c3 (relaxation "
+                     "length): stable below each curve.");
   }
   if (r->has_Fz) {
-    const double fz = pval(r, "Fz");
-    fmt(fam, sizeof fam, "Fz=%.10g,%.10g,%.10g,%.10g", 0.5 * fz, fz, 1.5 * fz, 2 * fz);
-    boundary_run(r, "boundary_V_k_Fz", y, fam,
-                 "Fig. 6. Stability boundaries in the (V, k) plane, family Fz (vertical force; "
-                 "kappa follows Fz).");
+    const double fz = pval(r, r->iFz);
+    snprintf(fam, sizeof fam, "%s=%.10g,%.10g,%.10g,%.10g", pname(r, r->iFz), 0.5 * fz, fz,
+             1.5 * fz, 2 * fz);
+    r->res->bnd_Vk_Fz =
+        boundary_run(r, "boundary_V_k_Fz", y, fam,
+                     "Fig. 6. Stability boundaries in the (V, k) plane, family Fz (vertical "
+                     "force; kappa follows Fz).");
   }
 }
 
@@ -410,7 +421,7 @@ static void sim_run(rep_ctx *r, const char *stem, const char *init, const char *
   o[n] = NULL;
   const int rc = rep_run(r, REP_M_SIM, &cli_cmd_simulate, stem, 1, cap, o);
   if (rc == CLI_OK)
-    html_figure(r->body, stem, cap);
+    rep_figure(r, stem, cap);
   else
     rep_failed(r, stem);
 }
@@ -423,7 +434,7 @@ void sec_time_histories(rep_ctx *r) {
   char small[64], large[64], cap[400], kset[64];
   fmt(small, sizeof small, "%s=0.01", x0);
   fmt(large, sizeof large, "%s=1", x0);
-  const double V = pval(r, "V");
+  const double V = pval(r, r->iV);
   fprintf(f, "<p>The nonlinear model integrated for 4 s (Dormand\u2013Prince 5(4), every "
              "switching surface of the tyre laws located) at the gear's speed V = %g m/s, from a "
              "small (%s<sub>0</sub> = 0.01) and a large (%s<sub>0</sub> = 1) disturbance. At "
@@ -432,16 +443,18 @@ void sec_time_histories(rep_ctx *r) {
   /* The damped (stable) contrast case of the paper: k = -100 for the nominal gear. */
   if (r->has_k && r->unstable_at_V) {
     const double kd = r->k < 0 ? 10 * r->k : -100.0;
-    fmt(kset, sizeof kset, "k=%.10g", kd);
-    const int st = max_re_at(r, "k", kd) < 0;
+    fmt(kset, sizeof kset, "%s=%.10g", pname(r, r->ik), kd);
+    const int st = max_re_at(r, r->ik, kd) < 0;
     snprintf(cap, sizeof cap,
              "Fig. 7. Stronger damping, k = %g %s (%s at V = %g m/s), from %s0 = 0.01, first "
              "0.5 s: the response %s.",
-             kd, punit(r, "k"), st ? "linearly stable" : "still linearly unstable", V, x0,
+             kd, punit(r, r->ik), st ? "linearly stable" : "still linearly unstable", V, x0,
              st ? "decays" : "grows");
     sim_run(r, "sim_damped", small, kset, "0.5", cap);
-    const double amax = sim_max_abs(r, "sim_damped", "alpha", 0.0);
-    const double delta = pval(r, "delta");
+    const long ia = shm_model_role(r->m, SHM_ROLE_SLIP_ANGLE);
+    const double amax =
+        ia < 0 ? NAN : sim_max_abs(r, "sim_damped", r->m->outputs[ia].name, 0.0);
+    const double delta = pval(r, shm_model_role(r->m, SHM_ROLE_SATURATION_SLIP));
     if (isfinite(amax) && isfinite(delta))
       fprintf(f, "<p>Largest slip angle of this run: |\u03b1| = %.3g rad, %s \u03b4 = %.3g rad: "
                  "the tyre laws stay %s, so this is %s the linear response.</p>\n",
@@ -494,7 +507,7 @@ void sec_limit_cycles(rep_ctx *r) {
     /* Check from large disturbances that nothing else attracts. */
     const char *const o[] = {
         "--sweep",
-        fmt(sweep, sizeof sweep, "V=%.17g:%.17g:%d", v0, r->v_hi, npoints(v0, r->v_hi, 5, 60)),
+        fmt(sweep, sizeof sweep, "%s=%.17g:%.17g:%d", pname(r, r->iV), v0, r->v_hi, npoints(v0, r->v_hi, 5, 60)),
         "--start", "both", "--settle-tol", "1e-5", NULL};
     const int rc = rep_run(r, REP_M_LIMIT_CYCLE, &cli_cmd_limit_cycle, "limit_cycles_sim", 0,
                            "simulations from small and large starts over V", o);
@@ -530,7 +543,7 @@ void sec_limit_cycles(rep_ctx *r) {
                n - n_dec - n_cyc);
       html_note(f, "bad", what);
     }
-    fputs("<p>Data: <a href=\"limit_cycles_sim.csv\">limit_cycles_sim.csv</a>.</p>\n", f);
+    rep_data(r, "limit_cycles_sim", NULL);
     return;
   }
   fputs("<p>Each point simulated from the large disturbance until successive cycles agree "
@@ -541,13 +554,13 @@ void sec_limit_cycles(rep_ctx *r) {
   /* The damping family last: cut off (NULL) for a model without k. */
   const char *const o[] = {
       "--sweep",
-      fmt(sweep, sizeof sweep, "V=%.17g:%.17g:%d", v0, r->v_hi, npoints(v0, r->v_hi, 2, 100)),
+      fmt(sweep, sizeof sweep, "%s=%.17g:%.17g:%d", pname(r, r->iV), v0, r->v_hi, npoints(v0, r->v_hi, 2, 100)),
       "--start", "large", "--warm", "--settle-tol", "1e-5",
       r->has_k ? "--family" : NULL, fmt(fam, sizeof fam, "%s", r->k_family_spec), NULL};
   const int rc = rep_run(r, REP_M_LIMIT_CYCLE, &cli_cmd_limit_cycle, "limit_cycles_sim", 1,
                          "limit-cycle amplitude and frequency over V and k", o);
   if (rc == CLI_OK)
-    html_figure(f, "limit_cycles_sim",
+    rep_figure(r, "limit_cycles_sim",
                 "Figs. 10\u201311. Limit-cycle amplitudes of \u03c8 and \u03b1 and the "
                 "frequency \u03c9 against V from simulation, one curve per k (no point: the "
                 "motion decayed).");
@@ -567,41 +580,38 @@ void sec_describing(rep_ctx *r) {
     return;
   }
   rep_progress(r, "section: describing functions");
-  fputs("<p>Block diagram (Fig. 13): the torsion L<sub>1</sub>(s) = 1/(I<sub>z</sub>s\u00b2 "
-        "\u2212 (k + \u03ba/V)s \u2212 c) from tyre moment to \u03c8, the tyre "
-        "L<sub>2</sub>(s) = (V + (e \u2212 a)s)/(\u03c3s + V) from \u03c8 to \u03b1, closed "
-        "by F<sub>z</sub>[N<sub>1</sub>(A) \u2212 e N<sub>2</sub>(A)] with N<sub>1</sub>, "
-        "N<sub>2</sub> the describing functions of the aligning moment and the side force. "
-        "Harmonic balance finds the amplitudes A of \u03b1 at which the quasi-linear system "
-        "has a pair \u00b1i\u03c9: the predicted limit cycles. Exact describing functions "
-        "(closed form, with the Bessel function J<sub>1</sub>), and the paper's route: "
-        "polynomial fits in A (degree 2, over 0\u20130.2 rad).</p>\n",
+  const struct shm_model_ext *ext = r->m->ext;
+  if (ext && ext->df_block_diagram_html)
+    fputs(ext->df_block_diagram_html, f);
+  fputs("<p>Harmonic balance finds the amplitudes A of the nonlinearities' input at which the "
+        "quasi-linear system has a pair \u00b1i\u03c9: the predicted limit cycles. Exact "
+        "describing functions, and the paper's route: polynomial fits in A (degree 2, over "
+        "the amplitudes of interest).</p>\n",
         f);
-  char sweep[96], fam[200];
+  char sweep[96], lo[40], hi[40];
+  num(lo, sizeof lo, r->v_lo);
+  num(hi, sizeof hi, r->v_hi);
+  const char *fam = r->has_k ? r->k_family_spec : NULL;
   if (!r->unstable_somewhere) {
-    const char *const o1[] = {NULL};
-    int rc = rep_run(r, REP_M_DF, &cli_cmd_df, "df_functions", 1,
-                     "the describing functions and their fits", o1);
-    if (rc == CLI_OK)
-      html_figure(f, "df_functions",
-                  "Fig. 14. The describing functions of the tyre laws (exact) and their "
-                  "polynomial fits.");
+    shm_df_result *fn = rep_df(r, "df_functions", "the describing functions and their fits",
+                               NULL, NULL, 0, NULL, 1);
+    if (fn)
+      rep_figure(r, "df_functions",
+                 "Fig. 14. The describing functions of the tyre laws (exact) and their "
+                 "polynomial fits.");
     else
       rep_failed(r, "df_functions");
-    const char *const o2[] = {
-        "--sweep",
-        fmt(sweep, sizeof sweep, "V=%.17g:%.17g:%d", r->v_lo, r->v_hi,
-            npoints(r->v_lo, r->v_hi, 1, 200)),
-        NULL};
-    rc = rep_run(r, REP_M_DF, &cli_cmd_df, "df_exact", 0,
-                 "harmonic balance over V at the gear's parameters", o2);
-    if (rc != CLI_OK) {
+    shm_df_free(fn);
+    snprintf(sweep, sizeof sweep, "%s=%s:%s:%d", pname(r, r->iV), lo, hi,
+             npoints(r->v_lo, r->v_hi, 1, 200));
+    shm_df_result *d = rep_df(r, "df_exact", "harmonic balance over V at the gear's parameters",
+                              sweep, NULL, 0, NULL, 0);
+    r->res->df_exact = d;
+    if (!d) {
       rep_failed(r, "df_exact");
       return;
     }
-    rep_table *t = rep_table_read(r->dir, "df_exact");
-    const size_t n = t ? t->n_rows : 0;
-    rep_table_free(t);
+    const size_t n = d->n_cycles_total;
     char what[300];
     if (n == 0)
       snprintf(what, sizeof what,
@@ -616,34 +626,30 @@ void sec_describing(rep_ctx *r) {
     no_instability_note(r, what);
     return;
   }
-  const char *const o1[] = {
-      "--sweep",
-      fmt(sweep, sizeof sweep, "V=%.17g:%.17g:%d", r->v_lo, r->v_hi,
-          npoints(r->v_lo, r->v_hi, 5, 60)),
-      "--compare-sim", "--settle-tol", "1e-5", r->has_k ? "--family" : NULL,
-      fmt(fam, sizeof fam, "%s", r->k_family_spec), NULL};
-  int rc = rep_run(r, REP_M_DF, &cli_cmd_df, "df_exact", 1,
-                   "exact describing functions, cycles over V and k, with simulation", o1);
-  if (rc == CLI_OK)
-    html_figure(f, "df_exact",
-                "Figs. 14\u201316. The describing functions and their fits (Fig. 14); frequency "
-                "(Fig. 15) and amplitude of \u03b1 (Fig. 16) of the predicted cycles against V "
-                "with the exact describing functions, one curve per k; markers: the cycle "
-                "reached by simulation.");
+  snprintf(sweep, sizeof sweep, "%s=%s:%s:%d", pname(r, r->iV), lo, hi,
+           npoints(r->v_lo, r->v_hi, 5, 60));
+  r->res->df_exact = rep_df(r, "df_exact",
+                            "exact describing functions, cycles over V and k, with simulation",
+                            sweep, fam, 0, "1e-5", 1);
+  if (r->res->df_exact)
+    rep_figure(r, "df_exact",
+               "Figs. 14\u201316. The describing functions and their fits (Fig. 14); frequency "
+               "(Fig. 15) and amplitude of \u03b1 (Fig. 16) of the predicted cycles against V "
+               "with the exact describing functions, one curve per k; markers: the cycle "
+               "reached by simulation.");
   else
     rep_failed(r, "df_exact");
-  const char *const o2[] = {
-      "--sweep",
-      fmt(sweep, sizeof sweep, "V=%.17g:%.17g:%d", r->v_lo, r->v_hi,
-          npoints(r->v_lo, r->v_hi, 1, 200)),
-      "--approx", "poly", r->has_k ? "--family" : NULL, fam, NULL};
-  rc = rep_run(r, REP_M_DF, &cli_cmd_df, "df_poly", 1,
-               "polynomial describing functions (the paper's closed form), over V and k", o2);
-  if (rc == CLI_OK)
-    html_figure(f, "df_poly",
-                "Figs. 15\u201316 as in the paper: the same with the polynomial fits of the "
-                "describing functions. The fit holds over the amplitudes it was fitted to "
-                "(0\u20130.2 rad); beyond, the predicted amplitude saturates.");
+  snprintf(sweep, sizeof sweep, "%s=%s:%s:%d", pname(r, r->iV), lo, hi,
+           npoints(r->v_lo, r->v_hi, 1, 200));
+  r->res->df_poly =
+      rep_df(r, "df_poly",
+             "polynomial describing functions (the paper's closed form), over V and k", sweep,
+             fam, 1, NULL, 1);
+  if (r->res->df_poly)
+    rep_figure(r, "df_poly",
+               "Figs. 15\u201316 as in the paper: the same with the polynomial fits of the "
+               "describing functions. The fit holds over the amplitudes it was fitted to; "
+               "beyond, the predicted amplitude saturates.");
   else
     rep_failed(r, "df_poly");
 }
@@ -664,63 +670,57 @@ void sec_continuation(rep_ctx *r) {
         "multipliers for their stability and fold (LP), period-doubling (PD) and torus (NS) "
         "tests. Stable solid, unstable dashed.</p>\n",
         f);
-  char param[96], uz[96] = "";
+  char param[96], uz[96] = "", lo[40], hi[40];
   const double uzv[] = {30, 50, 70, 90};
   for (size_t i = 0; i < 4; i++)
     if (uzv[i] > r->v_lo && uzv[i] < r->v_hi)
       snprintf(uz + strlen(uz), sizeof uz - strlen(uz), "%s%g", uz[0] ? "," : "", uzv[i]);
-  const char *o[6] = {"--param", fmt(param, sizeof param, "V=%.17g:%.17g", r->v_lo, r->v_hi),
-                      NULL, NULL, NULL, NULL};
-  size_t no = 2;
-  if (!r->unstable_somewhere) {
-    o[no++] = "--no-cycles"; /* no Hopf point: the equilibria alone */
-  } else if (uz[0]) {
-    o[no++] = "--uz";
-    o[no++] = uz;
-  }
-  const int rc = rep_run(r, REP_M_CONTINUE, &cli_cmd_continue, "continuation", 1,
-                         "equilibria, Hopf points and cycles over V", o);
-  if (rc != CLI_OK) {
+  snprintf(param, sizeof param, "%s=%s:%s", pname(r, r->iV), num(lo, sizeof lo, r->v_lo),
+           num(hi, sizeof hi, r->v_hi));
+  /* No Hopf point in range: the equilibria alone. */
+  const int cycles = r->unstable_somewhere;
+  shm_continue_result *c =
+      rep_continue(r, "continuation", "equilibria, Hopf points and cycles over V", param, NULL,
+                   cycles && uz[0] ? uz : NULL, cycles, 1);
+  r->res->cont = c;
+  if (!c) {
     rep_failed(r, "continuation");
     return;
   }
-  rep_table *t = rep_table_read(r->dir, "continuation");
-  const long ck = rep_col(t, "kind"), cv = rep_col(t, "V"), ct = rep_col(t, "type"), cl = rep_col(t, "l1"), co = rep_col(t, "omega"),
-             ca = rep_col(t, "alpha_amp"), cp = rep_col(t, "psi_amp");
-  size_t n_special = 0;
+  size_t n_special = 0, n_rows = 0;
   double re_lo = NAN, re_hi = NAN;
-  for (size_t i = 0; t && i < t->n_rows; i++) {
-    const double mr = rep_num(t, i, rep_col(t, "max_re"));
-    if (!(re_lo <= mr))
-      re_lo = mr;
-    if (!(re_hi >= mr))
-      re_hi = mr;
-    const char *ty = rep_str(t, i, ct);
-    if (!*ty || !strcmp(ty, "EP") || !strcmp(ty, "UZ"))
+  rep_crow *rows = rep_cont_rows(c, &n_rows);
+  for (size_t i = 0; i < n_rows; i++) {
+    const rep_crow *w = &rows[i];
+    if (!(re_lo <= w->max_re))
+      re_lo = w->max_re;
+    if (!(re_hi >= w->max_re))
+      re_hi = w->max_re;
+    if (!*w->type || !strcmp(w->type, "EP") || !strcmp(w->type, "UZ"))
       continue;
     if (n_special++ == 0)
       fputs("<table>\n<tr><th>branch</th><th>type</th><th>V [m/s]</th><th>\u03c9 [rad/s]</th>"
             "<th>\u03c8 amp. [rad]</th><th>\u03b1 amp. [rad]</th><th>l1</th></tr>\n",
             f);
     fputs("<tr><td>", f);
-    html_text(f, rep_str(t, i, ck));
+    html_text(f, w->kind);
     fputs("</td><td>", f);
-    html_text(f, ty);
+    html_text(f, w->type);
     fputs("</td><td class=\"n\">", f);
-    html_textf(f, "%.6g", rep_num(t, i, cv));
+    html_textf(f, "%.6g", shm_param_to_display(r->m, c->param, w->param));
     fputs("</td><td class=\"n\">", f);
-    html_textf(f, "%.6g", rep_num(t, i, co));
+    html_textf(f, "%.6g", w->omega);
     fputs("</td><td class=\"n\">", f);
-    html_textf(f, "%.4g", rep_num(t, i, cp));
+    html_textf(f, "%.4g", w->psi_amp);
     fputs("</td><td class=\"n\">", f);
-    html_textf(f, "%.4g", rep_num(t, i, ca));
+    html_textf(f, "%.4g", w->alpha_amp);
     fputs("</td><td class=\"n\">", f);
-    html_textf(f, "%.4g", rep_num(t, i, cl));
+    html_textf(f, "%.4g", w->l1);
     fputs("</td></tr>\n", f);
   }
+  free(rows);
   if (n_special)
     fputs("</table>\n", f);
-  rep_table_free(t);
   if (n_special == 0) {
     char what[300];
     snprintf(what, sizeof what,
@@ -728,23 +728,22 @@ void sec_continuation(rep_ctx *r) {
              "the range (max Re \u03bb from %.4g to %.4g 1/s along the branch).",
              re_lo, re_hi);
     no_instability_note(r, what);
-    fputs("<p>Data: <a href=\"continuation.csv\">continuation.csv</a>.</p>\n", f);
+    rep_data(r, "continuation", NULL);
   } else {
-    html_figure(f, "continuation",
-                "Bifurcation diagram: amplitudes of the equilibrium (0) and of the periodic "
-                "orbits against V at the gear's parameters; stable solid, unstable dashed.");
+    rep_figure(r, "continuation",
+               "Bifurcation diagram: amplitudes of the equilibrium (0) and of the periodic "
+               "orbits against V at the gear's parameters; stable solid, unstable dashed.");
   }
   if (r->has_k && r->unstable_somewhere) {
-    char p2[96];
+    char p2[96], kl[40];
     const double klo = fmin(-60.0, 1.5 * r->k);
-    const char *const o2[] = {"--param", param, "--param2",
-                              fmt(p2, sizeof p2, "k=%.17g:0", klo), NULL};
-    const int rc2 = rep_run(r, REP_M_CONTINUE, &cli_cmd_continue, "hopf_curve", 1,
-                            "the Hopf curve in the (V, k) plane", o2);
-    if (rc2 == CLI_OK)
-      html_figure(f, "hopf_curve",
-                  "The Hopf point continued in (V, k): the stability boundary by a third "
-                  "method (compare Fig. 5 at the gear's \u03c3).");
+    snprintf(p2, sizeof p2, "%s=%s:0", pname(r, r->ik), num(kl, sizeof kl, klo));
+    r->res->hopf = rep_continue(r, "hopf_curve", "the Hopf curve in the (V, k) plane", param, p2,
+                                NULL, 1, 1);
+    if (r->res->hopf)
+      rep_figure(r, "hopf_curve",
+                 "The Hopf point continued in (V, k): the stability boundary by a third "
+                 "method (compare Fig. 5 at the gear's \u03c3).");
     else
       rep_failed(r, "hopf_curve");
   }
@@ -753,11 +752,11 @@ void sec_continuation(rep_ctx *r) {
 /* ---- models with more: dry friction, landing ------------------------------ */
 
 void sec_friction(rep_ctx *r) {
-  if (shm_model_param_index(r->m, "Md") < 0)
+  if (r->iMd < 0)
     return;
   rep_section(r, "friction", "Dry friction: the inner, unstable limit cycle");
   FILE *f = r->body;
-  const double md = pval(r, "Md");
+  const double md = pval(r, r->iMd);
   if (!(md > 0)) {
     html_note(f, "note", "This gear has no dry friction (Md = 0). With Md > 0 (--set Md=...) "
                          "this section shows the inner, unstable limit cycle that separates "
@@ -784,28 +783,55 @@ void sec_friction(rep_ctx *r) {
     rep_failed(r, "friction_cycles");
 }
 
+/* Is the gear at the published case "NAME=VALUE NAME=VALUE ..." (display
+ * units)? */
+static int at_case(const rep_ctx *r, const char *spec) {
+  char buf[256];
+  snprintf(buf, sizeof buf, "%s", spec);
+  int same = 1;
+  for (char *tok = strtok(buf, " "); tok && same; tok = strtok(NULL, " ")) {
+    char *eq = strchr(tok, '=');
+    double v;
+    if (!eq)
+      return 0;
+    *eq = '\0';
+    const long i = shm_model_param_index(r->m, tok);
+    same = i >= 0 && !shm_parse_double(eq + 1, &v) && fabs(pval(r, i) - v) < 1e-9;
+  }
+  return same;
+}
+
 void sec_landing(rep_ctx *r) {
-  if (strcmp(r->m->name, "landing") != 0)
+  if (!r->m->initial)
     return;
   rep_section(r, "landing", "The landing run (Fig. 17)");
   rep_progress(r, "section: landing run");
-  const char *const o[] = {"--t-end", "1", "--plot-vars", "psi,y1_L,s,Fz_L,Fz_R", NULL};
+  const struct shm_model_ext *ext = r->m->ext;
+  const char *vars = ext ? ext->scenario_plot_vars : NULL;
+  const char *const o[] = {"--t-end", "1", vars ? "--plot-vars" : NULL, vars, NULL};
   const int rc = rep_run(r, REP_M_SIM, &cli_cmd_simulate, "landing_run", 1,
                          "the landing run, V and Fz varying with time", o);
   if (rc == CLI_OK) {
-    /* Say which case this is: the paper's Fig. 17 is k = -10, kappa = 0,
-     * psi0 = 0.15; the model's defaults differ. */
-    const double k = pval(r, "k"), kappa = pval(r, "kappa"), psi0 = pval(r, "psi0");
-    const int paper = fabs(k + 10) < 1e-9 && fabs(kappa) < 1e-9 && fabs(psi0 - 0.15) < 1e-9;
-    char cap[700];
+    /* Say which case this is: the published one, or the gear's own. */
+    const char *pcase = ext ? ext->scenario_paper_case : NULL;
+    const int paper = pcase && at_case(r, pcase);
+    char other[300] = "";
+    if (pcase && !paper) {
+      size_t len = (size_t)snprintf(other, sizeof other, "; the paper's case is");
+      char buf[256];
+      snprintf(buf, sizeof buf, "%s", pcase);
+      for (char *tok = strtok(buf, " "); tok && len < sizeof other; tok = strtok(NULL, " "))
+        len += (size_t)snprintf(other + len, sizeof other - len, " --set %s", tok);
+    }
+    char cap[900];
     snprintf(cap, sizeof cap,
              "Fig. 17. The landing run at the gear's parameters (k = %g, \u03ba = %.6g, "
-             "\u03c8\u2080 = %g): yaw \u03c8, the left tyre's lateral deflection y1_L, the "
-             "stroke s and the tyre loads over the first second%s.",
-             k, kappa, psi0,
-             paper ? " (the paper's case)"
-                   : "; the paper's case is --set k=-10 --set kappa=0 --set psi0=0.15");
-    html_figure(r->body, "landing_run", cap);
+             "\u03c8\u2080 = %g): %s over the first second%s.",
+             pval(r, shm_model_role(r->m, SHM_ROLE_TORSION_DAMPING)), pval(r, r->ikappa),
+             pval(r, r->ipsi0),
+             ext && ext->scenario_vars_text ? ext->scenario_vars_text : "the states",
+             paper ? " (the paper's case)" : other);
+    rep_figure(r, "landing_run", cap);
   } else
     rep_failed(r, "landing_run");
 }
@@ -876,8 +902,8 @@ void sec_methods(rep_ctx *r) {
     html_text(f, r->run[k].stem);
     fputs("</code></td><td>", f);
     html_text(f, r->run[k].what);
-    if (r->run[k].rc != CLI_OK)
-      html_textf(f, " (failed, exit %d)", r->run[k].rc);
+    if (r->run[k].failed)
+      html_text(f, " (failed)");
     fputs("</td><td class=\"n\">", f);
     html_textf(f, "%.3f", r->run[k].seconds);
     fputs("</td></tr>\n", f);

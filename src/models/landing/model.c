@@ -1,5 +1,6 @@
 /* model.c: the landing model's descriptor, states and outputs. */
 #include "internal.h"
+#include "shimmy/model_ext.h"
 
 const shm_var_info lnd_states[SHM_LND_NSTATES] = {
     [SHM_LND_PSI] = {"psi", "rad", "yaw (torsion) angle of the lower gear"},
@@ -57,11 +58,21 @@ static const shm_role_binding lnd_roles[] = {
     {SHM_ROLE_RELAXATION_LENGTH, "sigma", 1},
     {SHM_ROLE_TREAD_DAMPING, "kappa", -1},
     {SHM_ROLE_INITIAL_TORSION, "psi0", 1},
+    {SHM_ROLE_SATURATION_SLIP, "delta", 1},
     {SHM_ROLE_TORSION_ANGLE, "psi", 1},
     {SHM_ROLE_TORSION_RATE, "psi_dot", 1},
     {SHM_ROLE_TYRE_DEFLECTION, "y1_L", 1},
     {SHM_ROLE_SLIP_ANGLE, "alpha", 1},
     {SHM_ROLE_SIDE_FORCE, "Fy_L", 1},
+};
+
+/* The report's landing run (Somieski 1997, Fig. 17): yaw, the left tyre's
+ * lateral deflection, the stroke and the tyre loads; the paper's case. */
+static const struct shm_model_ext lnd_ext = {
+    .scenario_plot_vars = "psi,y1_L,s,Fz_L,Fz_R",
+    .scenario_vars_text = "yaw \u03c8, the left tyre's lateral deflection y1_L, the stroke s and "
+                          "the tyre loads",
+    .scenario_paper_case = "k=-10 kappa=0 psi0=0.15",
 };
 
 const shm_model shm_model_landing = {
@@ -91,4 +102,5 @@ const shm_model shm_model_landing = {
     .rhs_quasi = lnd_rhs_quasi,
     .n_roles = sizeof lnd_roles / sizeof lnd_roles[0],
     .roles = lnd_roles,
+    .ext = &lnd_ext,
 };
