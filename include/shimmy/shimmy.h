@@ -20,6 +20,7 @@
 #include "shimmy/study_boundary.h"
 #include "shimmy/study_continue.h"
 #include "shimmy/study_critical.h"
+#include "shimmy/study_cycles.h"
 #include "shimmy/study_df.h"
 #include "shimmy/study_eig.h"
 #include "shimmy/sweep.h"
