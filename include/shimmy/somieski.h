@@ -7,6 +7,7 @@
 
 #include "shimmy/df.h"
 #include "shimmy/model.h"
+#include "shimmy/model_ext.h"
 #include "shimmy/status.h"
 
 #ifdef __cplusplus
@@ -139,9 +140,10 @@ double shm_somieski_real_boundary_e(const double *p);
  * closed forms above in the (V, k) and (V, e) planes. */
 extern const struct shm_model_ext shm_somieski_ext;
 /* Its describing-function loop in words (Somieski 1997, Fig. 13) for the
- * report, and the paper it reproduces (src/models/somieski_paper.c). */
+ * report, and the statements of the paper it reproduces, checked by the report's
+ * validation for the nominal gear (src/models/somieski_paper.c). */
 extern const char shm_somieski_df_diagram_html[];
-extern const char shm_somieski_paper_reference[];
+extern const shm_paper_claims shm_somieski_paper;
 
 #ifdef __cplusplus
 }

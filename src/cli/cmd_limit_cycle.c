@@ -160,10 +160,8 @@ static int show_progress(void *user, size_t done, size_t total) {
   return 0;
 }
 
-/* The figure from the large start's results (else the small one's): no
- * point where the motion did not settle, 0 where it decayed. */
-static int plot_result(const char *path, const shm_params *ps, const shm_cycles_options *o,
-                       const lc_cli *c, const shm_cycles_result *r) {
+int plot_cycles(const char *path, const shm_params *ps, const shm_cycles_options *o,
+                int second_is_family, const shm_cycles_result *r) {
   const size_t n = r->n_points, j = r->n_starts - 1;
   double *amp = malloc(3 * n * sizeof *amp);
   if (!amp)
@@ -176,7 +174,7 @@ static int plot_result(const char *path, const shm_params *ps, const shm_cycles_
     amp[n + k] = cyc ? r->output_amp[i] : rest;
     amp[2 * n + k] = cyc ? r->omega[i] : NAN;
   }
-  const int rc = plot_limit_cycles(path, ps, o->n_sweeps, o->sweep, c->second_is_family, amp,
+  const int rc = plot_limit_cycles(path, ps, o->n_sweeps, o->sweep, second_is_family, amp,
                                    amp + n, amp + 2 * n);
   free(amp);
   return rc;
@@ -211,7 +209,7 @@ static int run_limit_cycle(const cli_common *common, const cli_args *args) {
       rc = s.failed ? CLI_FAIL : cli_report(&err);
   }
   if (rc == CLI_OK && common->plot)
-    rc = plot_result(common->plot, ps, &o, &c, r);
+    rc = plot_cycles(common->plot, ps, &o, c.second_is_family, r);
   if (s.csv) {
     if (rc == CLI_OK) {
       if (shm_csv_close(s.csv, &err) != SHM_OK)

@@ -32,6 +32,13 @@ int plot_limit_cycles(const char *path, const shm_params *ps, size_t n_sweeps,
                       const shm_sweep *sweeps, int family, const double *psi_amp,
                       const double *alpha_amp, const double *omega);
 
+/* The figure of a limit-cycle study's result as `shimmy limit-cycle --plot`
+ * draws it: from the large start's rows (else the small one's), no point
+ * where the motion did not settle, 0 where it decayed; second_is_family:
+ * the second sweep is a family of curves. */
+int plot_cycles(const char *path, const shm_params *ps, const shm_cycles_options *o,
+                int second_is_family, const shm_cycles_result *r);
+
 /* "name [unit]" of parameter i (display unit). */
 void plot_param_label(const shm_model *m, size_t i, char *buf, size_t len);
 

@@ -147,5 +147,5 @@ const struct shm_model_ext shm_somieski_ext = {
     .n_closed_boundaries = sizeof somieski_planes / sizeof somieski_planes[0],
     .closed_boundaries = somieski_planes,
     .df_block_diagram_html = shm_somieski_df_diagram_html,
-    .paper_reference = shm_somieski_paper_reference,
+    .paper = &shm_somieski_paper,
 };

@@ -31,7 +31,7 @@ static int parse_speeds(const char *v, double *lo, double *hi) {
 /* Is the gear the paper's: a model with paper claims (its extension table)
  * with every value at its default? */
 static int is_nominal(const shm_params *ps) {
-  if (!ps->model->ext || !ps->model->ext->paper_reference)
+  if (!ps->model->ext || !ps->model->ext->paper)
     return 0;
   shm_params *d = shm_params_create(ps->model);
   if (!d)

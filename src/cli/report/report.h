@@ -1,14 +1,29 @@
 /* report.h: `shimmy report`, the whole analysis of a gear in one HTML folder.
  *
- * The report runs the other commands (their cli_command run functions, with
- * constructed arguments) into a temporary sibling of the output folder, reads
- * the CSV they wrote back for its tables and its validation, writes
- * index.html, and renames the folder into place at the end. Pieces:
- *   csvread.c     a small reader for the CSV the commands write
+ * The report calls the library's studies directly (include/shimmy/study_*.h:
+ * eigenvalues, critical values, boundaries, describing functions, limit
+ * cycles, continuation; the simulation and the parameter table), each with
+ * its options written as the command-line text `shimmy CMD` takes, parsed by
+ * the same functions, so that the command line shown under every figure
+ * reproduces its CSV. Each run writes its CSV through the study's writer
+ * (the bytes the command writes) and its figure through the command's plot
+ * function, into a temporary sibling of the output folder; the results stay
+ * in memory (rep_results) for the later sections and the validation, which
+ * reads the result structs, never a CSV. A failed study is reported in its
+ * section with the study's own message. Parameters are found by role
+ * (shimmy/model.h); what only a model knows (its describing-function block
+ * diagram, its scenario run's variables, the published statements its
+ * nominal gear is checked against) comes from its extension table
+ * (shimmy/model_ext.h). index.html is written last and the folder renamed
+ * into place. Pieces:
  *   html.c        the HTML writer: escaping, the page frame and its CSS, figures
- *   run.c         running a command into the folder, timing, progress, the folder
+ *   run.c         the record of the runs (time, command line, failure), progress,
+ *                 the gear with extra assignments, the folder
+ *   studies.c     the runs of the studies, each writing its CSV and figure
+ *   results.c     the results kept, and the row views the validation reads
  *   sections.c    the analyses, one function per section of the report
- *   validation.c  the paper's statements and the agreement between methods
+ *   claims.c      the paper's statements (the model's claims) evaluated
+ *   validation.c  the agreement between the methods, the validation table
  *   cmd_report.c  the command: options, order of the sections, the page */
 #ifndef SHIMMY_CLI_REPORT_H
 #define SHIMMY_CLI_REPORT_H
@@ -17,26 +32,6 @@
 #include <stdio.h>
 
 #include "../cli.h"
-
-/* ---- CSV read back ---------------------------------------------------- */
-
-typedef struct {
-  size_t n_cols, n_rows;
-  char **head;  /* [n_cols] */
-  char **cell;  /* [n_rows * n_cols], "" where a row is short */
-  char *buf;    /* the cells' storage */
-} rep_table;
-
-/* Read `dir/name.csv` ('#' lines skipped, first other line the header,
- * double-quoted fields). NULL if it cannot be read. */
-rep_table *rep_table_read(const char *dir, const char *name);
-void rep_table_free(rep_table *t); /* NULL-safe */
-/* Column index of `name`, or -1. */
-long rep_col(const rep_table *t, const char *name);
-/* Cell as text ("" outside the table or for a missing column). */
-const char *rep_str(const rep_table *t, size_t row, long col);
-/* Cell as a number; NAN if empty or not a number. */
-double rep_num(const rep_table *t, size_t row, long col);
 
 /* ---- HTML --------------------------------------------------------------- */
 
@@ -152,14 +147,6 @@ shm_status rep_params_with(const rep_ctx *r, size_t n_sets, const char *const *s
 int rep_done(rep_ctx *r, rep_method method, const char *stem, const char *what,
              const rep_cmdline *cmd, const shm_error *err, double t0);
 
-/* Run `cmd` (a command of the CLI) with the gear's --model/--params/--set,
- * then `opts` (a NULL-terminated list of words), writing dir/stem.csv and,
- * if `plot`, dir/stem.svg; recorded as rep_done does, the reason of a
- * failure being the command's last line on standard error. For the
- * analyses that have no library study yet (the simulations). */
-int rep_run(rep_ctx *r, rep_method method, const cli_command *cmd, const char *stem, int plot,
-            const char *what, const char *const *opts);
-
 /* Time a piece of work done in-process (library calls) under a method. */
 double rep_now(void);
 void rep_add_time(rep_ctx *r, rep_method method, double seconds);
@@ -180,9 +167,6 @@ int rep_dir_create(rep_ctx *r);
 int rep_dir_commit(rep_ctx *r);
 /* Remove the temporary folder and everything in it. */
 void rep_dir_discard(rep_ctx *r);
-
-/* Does a file dir/name exist? */
-int rep_file_exists(const rep_ctx *r, const char *name);
 
 /* The recorded run of `stem` (the latest), or NULL. */
 const rep_run_rec *rep_find_run(const rep_ctx *r, const char *stem);

@@ -22,6 +22,10 @@ void rep_results_free(rep_results *res) {
   shm_df_free(res->df_poly);
   shm_continue_free(res->cont);
   shm_continue_free(res->hopf);
+  shm_history_free(res->sim_damped);
+  shm_history_free(res->sim_small);
+  shm_history_free(res->sim_large);
+  shm_cycles_free(res->cycles);
   free(res);
 }
 
@@ -107,4 +111,15 @@ rep_crow *rep_cont_rows(const shm_continue_result *c, size_t *n) {
     }
   }
   return rows;
+}
+
+double rep_history_max_abs(const shm_history *h, size_t col, double t_from) {
+  double m = NAN;
+  for (size_t i = 0; h && col < h->width && i < h->n; i++)
+    if (h->rows[i * h->width] >= t_from) {
+      const double v = fabs(h->rows[i * h->width + col]);
+      if (!(m >= v))
+        m = v;
+    }
+  return m;
 }

@@ -13,6 +13,8 @@
 #include "shimmy/study_boundary.h"
 #include "shimmy/study_continue.h"
 #include "shimmy/study_critical.h"
+#include "shimmy/study_cycles.h"
+#include "shimmy/simulate.h"
 #include "shimmy/study_df.h"
 #include "shimmy/study_eig.h"
 
@@ -24,6 +26,8 @@ typedef struct rep_results {
   shm_boundary_study_result *bnd_Ve_c, *bnd_Vk_sigma, *bnd_Vk_Fz;
   shm_df_result *df_exact, *df_poly;
   shm_continue_result *cont, *hopf;
+  shm_history *sim_damped, *sim_small, *sim_large; /* Figs. 7-9 */
+  shm_cycles_result *cycles;                       /* limit_cycles_sim */
 } rep_results;
 
 void rep_results_free(rep_results *res); /* NULL-safe */
@@ -91,6 +95,22 @@ shm_df_result *rep_df(rep_ctx *r, const char *stem, const char *what, const char
 shm_continue_result *rep_continue(rep_ctx *r, const char *stem, const char *what,
                                   const char *param, const char *param2, const char *uz,
                                   int cycles, int plot);
+
+/* A simulation (`shimmy simulate`): init "STATE=VALUE,..." (SI), t_end and
+ * dt as text (NULL: the command's defaults), plot_vars a --plot-vars list
+ * (NULL: the standard figure). */
+shm_history *rep_simulate(rep_ctx *r, const char *stem, const char *what, size_t n_sets,
+                          const char *const *sets, const char *init, const char *t_end,
+                          const char *dt, const char *plot_vars);
+/* Limit cycles from simulation (`shimmy limit-cycle`): start "small",
+ * "large" or "both"; sweep and family may be NULL. */
+shm_cycles_result *rep_cycles(rep_ctx *r, const char *stem, const char *what, const char *sweep,
+                              const char *start, int warm, const char *settle_tol,
+                              const char *family, int plot);
+
+/* Largest |x| of column col (1 + state index) of a history over t >= t_from;
+ * NAN for a NULL history. */
+double rep_history_max_abs(const shm_history *h, size_t col, double t_from);
 
 /* a == b to 1e-9 relative (absolute for |b| < 1). */
 int rep_eq(double a, double b);

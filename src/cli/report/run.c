@@ -1,11 +1,9 @@
 /* run.c: the record of the report's runs (time, the command line that
  * reproduces each, the study's error message of a failed one), progress on
- * standard error, the gear with extra assignments, the command-line runs of
- * the analyses without a library study, and the folder itself: filled as a
- * temporary sibling, renamed into place when complete. */
+ * standard error, the gear with extra assignments, and the folder itself:
+ * filled as a temporary sibling, renamed into place when complete. */
 #include <dirent.h>
 #include <errno.h>
-#include <fcntl.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -184,113 +182,6 @@ void rep_data(rep_ctx *r, const char *stem, const char *note) {
     fputs("</code>", f);
   }
   fputs("</p>\n", f);
-}
-
-#define REP_MAX_ARGV 320
-
-/* The command's standard error goes to a temporary file while it runs, so a
- * failed run's message can be quoted in its section; it is copied to the real
- * standard error afterwards. */
-typedef struct {
-  int saved; /* the real standard error, -1 if not redirected */
-  FILE *tmp;
-} err_capture;
-
-static void capture_begin(err_capture *c) {
-  c->saved = -1;
-  c->tmp = tmpfile();
-  if (!c->tmp)
-    return;
-  fflush(stderr);
-  c->saved = dup(STDERR_FILENO);
-  if (c->saved < 0 || dup2(fileno(c->tmp), STDERR_FILENO) < 0) {
-    if (c->saved >= 0)
-      close(c->saved);
-    c->saved = -1;
-    fclose(c->tmp);
-    c->tmp = NULL;
-  }
-}
-
-/* Restore standard error, echo what was written, keep its last message. */
-static void capture_end(err_capture *c, char *last, size_t size) {
-  if (size)
-    last[0] = '\0';
-  if (c->saved < 0)
-    return;
-  fflush(stderr);
-  dup2(c->saved, STDERR_FILENO);
-  close(c->saved);
-  rewind(c->tmp);
-  char line[1024];
-  while (fgets(line, sizeof line, c->tmp)) {
-    fputs(line, stderr);
-    size_t n = strlen(line);
-    while (n && (line[n - 1] == '\n' || line[n - 1] == '\r'))
-      line[--n] = '\0';
-    if (n && size)
-      snprintf(last, size, "%s", line);
-  }
-  fclose(c->tmp);
-  c->tmp = NULL;
-}
-
-int rep_run(rep_ctx *r, rep_method method, const cli_command *command, const char *stem,
-            int plot, const char *what, const char *const *opts) {
-  const char *cmd_name = command->name;
-  char out[1200], fig[1200];
-  snprintf(out, sizeof out, "%s/%s.csv", r->dir, stem);
-  snprintf(fig, sizeof fig, "%s/%s.svg", r->dir, stem);
-  char *argv[REP_MAX_ARGV];
-  int argc = 0;
-  argv[argc++] = (char *)"--model";
-  argv[argc++] = (char *)r->common->model_name;
-  if (r->common->params_file) {
-    argv[argc++] = (char *)"--params";
-    argv[argc++] = (char *)r->common->params_file;
-  }
-  for (size_t i = 0; i < r->common->n_sets && argc < REP_MAX_ARGV - 8; i++) {
-    argv[argc++] = (char *)"--set";
-    argv[argc++] = (char *)r->common->sets[i];
-  }
-  for (size_t i = 0; opts && opts[i] && argc < REP_MAX_ARGV - 4; i++)
-    argv[argc++] = (char *)opts[i];
-  argv[argc++] = (char *)"--out";
-  argv[argc++] = out;
-  if (plot) {
-    argv[argc++] = (char *)"--plot";
-    argv[argc++] = fig;
-  }
-  cli_common common;
-  cli_args args;
-  int help = 0;
-  const double t0 = rep_now();
-  err_capture cap;
-  capture_begin(&cap);
-  int rc = cli_parse(command, argc, argv, &common, &args, &help);
-  if (rc == CLI_OK) {
-    common.threads = r->common->threads;
-    rc = command->run(&common, &args);
-  }
-  char reason[400];
-  capture_end(&cap, reason, sizeof reason);
-  rep_cmdline cmd;
-  rep_cmd_start(r, &cmd, cmd_name);
-  for (size_t i = 0; opts && opts[i]; i++)
-    rep_cmd_word(&cmd, opts[i]);
-  rep_cmd_finish(&cmd, stem, plot);
-  if (!strncmp(reason, "shimmy: ", 8))
-    memmove(reason, reason + 8, strlen(reason + 8) + 1);
-  if (rc != CLI_OK && !reason[0])
-    snprintf(reason, sizeof reason, "exit status %d (its message is on the standard error)", rc);
-  record(r, method, stem, what, cmd.text, rc != CLI_OK, reason, rep_now() - t0);
-  return rc;
-}
-
-int rep_file_exists(const rep_ctx *r, const char *name) {
-  char path[1400];
-  snprintf(path, sizeof path, "%s/%s", r->dir, name);
-  return access(path, F_OK) == 0;
 }
 
 int rep_dir_status(const char *path) {

@@ -1,9 +1,8 @@
 /* sections.c: the analyses of the report, one function per section. Each
  * runs the studies that make its figures and tables (studies.c), keeps their
- * results (results.h) and writes its HTML into r->body; the simulations,
- * which have no library study yet, run as commands (rep_run) and are read
- * back. A gear without an instability in the speed range gets plain
- * statements instead of empty figures. Parameters are found by role. */
+ * results (results.h) and writes its HTML into r->body. A gear without an
+ * instability in the speed range gets plain statements instead of empty
+ * figures. Parameters are found by role. */
 #include <math.h>
 #include <omp.h>
 #include <stdarg.h>
@@ -387,43 +386,18 @@ void sec_boundaries(rep_ctx *r) {
 
 /* ---- time histories ------------------------------------------------------ */
 
-/* Largest |column| of a simulation over t >= t_from. */
-static double sim_max_abs(const rep_ctx *r, const char *stem, const char *col, double t_from) {
-  rep_table *t = rep_table_read(r->dir, stem);
-  const long ct = rep_col(t, "t"), cx = rep_col(t, col);
-  double m = NAN;
-  for (size_t i = 0; t && cx >= 0 && i < t->n_rows; i++)
-    if (rep_num(t, i, ct) >= t_from) {
-      const double v = fabs(rep_num(t, i, cx));
-      if (!(m >= v))
-        m = v;
-    }
-  rep_table_free(t);
-  return m;
-}
-
-static void sim_run(rep_ctx *r, const char *stem, const char *init, const char *extra_set,
-                    const char *t_end, const char *cap) {
-  const char *o[10];
-  size_t n = 0;
-  if (extra_set) {
-    o[n++] = "--set";
-    o[n++] = extra_set;
-  }
-  o[n++] = "--init";
-  o[n++] = init;
-  if (t_end) { /* a short run: sampled finer */
-    o[n++] = "--t-end";
-    o[n++] = t_end;
-    o[n++] = "--dt";
-    o[n++] = "0.0002";
-  }
-  o[n] = NULL;
-  const int rc = rep_run(r, REP_M_SIM, &cli_cmd_simulate, stem, 1, cap, o);
-  if (rc == CLI_OK)
+/* A simulation of the gear (or with `extra_set`) from `init`; a short run
+ * (t_end given) is sampled finer. Its figure, or the failure. */
+static shm_history *sim_run(rep_ctx *r, const char *stem, const char *init,
+                            const char *extra_set, const char *t_end, const char *cap) {
+  const char *sets[] = {extra_set};
+  shm_history *h = rep_simulate(r, stem, cap, extra_set ? 1 : 0, sets, init, t_end,
+                                t_end ? "0.0002" : NULL, NULL);
+  if (h)
     rep_figure(r, stem, cap);
   else
     rep_failed(r, stem);
+  return h;
 }
 
 void sec_time_histories(rep_ctx *r) {
@@ -450,10 +424,11 @@ void sec_time_histories(rep_ctx *r) {
              "0.5 s: the response %s.",
              kd, punit(r, r->ik), st ? "linearly stable" : "still linearly unstable", V, x0,
              st ? "decays" : "grows");
-    sim_run(r, "sim_damped", small, kset, "0.5", cap);
+    r->res->sim_damped = sim_run(r, "sim_damped", small, kset, "0.5", cap);
     const long ia = shm_model_role(r->m, SHM_ROLE_SLIP_ANGLE);
     const double amax =
-        ia < 0 ? NAN : sim_max_abs(r, "sim_damped", r->m->outputs[ia].name, 0.0);
+        ia < 0 ? NAN
+               : rep_history_max_abs(r->res->sim_damped, 1 + r->m->n_states + (size_t)ia, 0.0);
     const double delta = pval(r, shm_model_role(r->m, SHM_ROLE_SATURATION_SLIP));
     if (isfinite(amax) && isfinite(delta))
       fprintf(f, "<p>Largest slip angle of this run: |\u03b1| = %.3g rad, %s \u03b4 = %.3g rad: "
@@ -468,13 +443,13 @@ void sec_time_histories(rep_ctx *r) {
   snprintf(cap, sizeof cap, "Fig. 8. The gear as given%s, from %s0 = 0.01 rad: %s.", kk, x0,
            r->unstable_at_V ? "the motion grows to the limit cycle (from inside)"
                             : "the motion decays");
-  sim_run(r, "sim_small", small, NULL, NULL, cap);
+  r->res->sim_small = sim_run(r, "sim_small", small, NULL, NULL, cap);
   snprintf(cap, sizeof cap, "Fig. 9. The gear as given%s, from %s0 = 1 rad: %s.", kk, x0,
            r->unstable_at_V ? "the motion shrinks to the same limit cycle (from outside)"
                             : "the motion decays");
-  sim_run(r, "sim_large", large, NULL, NULL, cap);
-  const double a_small = sim_max_abs(r, "sim_small", x0, 3.5);
-  const double a_large = sim_max_abs(r, "sim_large", x0, 3.5);
+  r->res->sim_large = sim_run(r, "sim_large", large, NULL, NULL, cap);
+  const double a_small = rep_history_max_abs(r->res->sim_small, 1, 3.5);
+  const double a_large = rep_history_max_abs(r->res->sim_large, 1, 3.5);
   if (isfinite(a_small) && isfinite(a_large))
     fprintf(f, "<p>Over the last 0.5 s: max |%s| = %.5g rad from the small start, %.5g rad from "
                "the large one.</p>\n",
@@ -502,27 +477,24 @@ void sec_limit_cycles(rep_ctx *r) {
   }
   rep_progress(r, "section: limit cycles from simulation");
   const double v0 = fmax(10.0, r->v_lo);
-  char sweep[96], fam[200];
+  char sweep[96];
+  fmt(sweep, sizeof sweep, "%s=%.17g:%.17g:%d", pname(r, r->iV), v0, r->v_hi,
+      npoints(v0, r->v_hi, r->unstable_somewhere ? 2 : 5, r->unstable_somewhere ? 100 : 60));
   if (!r->unstable_somewhere) {
     /* Check from large disturbances that nothing else attracts. */
-    const char *const o[] = {
-        "--sweep",
-        fmt(sweep, sizeof sweep, "%s=%.17g:%.17g:%d", pname(r, r->iV), v0, r->v_hi, npoints(v0, r->v_hi, 5, 60)),
-        "--start", "both", "--settle-tol", "1e-5", NULL};
-    const int rc = rep_run(r, REP_M_LIMIT_CYCLE, &cli_cmd_limit_cycle, "limit_cycles_sim", 0,
-                           "simulations from small and large starts over V", o);
-    if (rc != CLI_OK) {
+    shm_cycles_result *t = rep_cycles(r, "limit_cycles_sim",
+                                      "simulations from small and large starts over V", sweep,
+                                      "both", 0, "1e-5", NULL, 0);
+    r->res->cycles = t;
+    if (!t) {
       rep_failed(r, "limit_cycles_sim");
       return;
     }
-    rep_table *t = rep_table_read(r->dir, "limit_cycles_sim");
-    const long co = rep_col(t, "outcome");
-    size_t n_dec = 0, n_cyc = 0, n = t ? t->n_rows : 0;
+    size_t n_dec = 0, n_cyc = 0, n = t->n_rows;
     for (size_t i = 0; i < n; i++) {
-      n_dec += strcmp(rep_str(t, i, co), "decayed") == 0;
-      n_cyc += strcmp(rep_str(t, i, co), "cycle") == 0;
+      n_dec += t->outcome[i] == SHM_SETTLE_DECAYED;
+      n_cyc += t->outcome[i] == SHM_SETTLE_CYCLE;
     }
-    rep_table_free(t);
     r->n_sim = n;
     r->n_sim_decayed = n_dec;
     char what[700];
@@ -551,19 +523,14 @@ void sec_limit_cycles(rep_ctx *r) {
         "from the previous speed's cycle; amplitudes are half the peak-to-peak over the last "
         "cycle. One curve per damping value.</p>\n",
         f);
-  /* The damping family last: cut off (NULL) for a model without k. */
-  const char *const o[] = {
-      "--sweep",
-      fmt(sweep, sizeof sweep, "%s=%.17g:%.17g:%d", pname(r, r->iV), v0, r->v_hi, npoints(v0, r->v_hi, 2, 100)),
-      "--start", "large", "--warm", "--settle-tol", "1e-5",
-      r->has_k ? "--family" : NULL, fmt(fam, sizeof fam, "%s", r->k_family_spec), NULL};
-  const int rc = rep_run(r, REP_M_LIMIT_CYCLE, &cli_cmd_limit_cycle, "limit_cycles_sim", 1,
-                         "limit-cycle amplitude and frequency over V and k", o);
-  if (rc == CLI_OK)
+  r->res->cycles = rep_cycles(r, "limit_cycles_sim",
+                              "limit-cycle amplitude and frequency over V and k", sweep, "large",
+                              1, "1e-5", r->has_k ? r->k_family_spec : NULL, 1);
+  if (r->res->cycles)
     rep_figure(r, "limit_cycles_sim",
-                "Figs. 10\u201311. Limit-cycle amplitudes of \u03c8 and \u03b1 and the "
-                "frequency \u03c9 against V from simulation, one curve per k (no point: the "
-                "motion decayed).");
+               "Figs. 10\u201311. Limit-cycle amplitudes of \u03c8 and \u03b1 and the "
+               "frequency \u03c9 against V from simulation, one curve per k (no point: the "
+               "motion decayed).");
   else
     rep_failed(r, "limit_cycles_sim");
 }
@@ -768,19 +735,21 @@ void sec_friction(rep_ctx *r) {
   char small[64], large[64];
   fmt(small, sizeof small, "%s=0.01", x0);
   fmt(large, sizeof large, "%s=1", x0);
-  sim_run(r, "friction_small", small, NULL, NULL,
-          "Dry friction: from a small disturbance (inside the inner cycle the motion sticks).");
-  sim_run(r, "friction_large", large, NULL, NULL,
-          "Dry friction: from a large disturbance (outside the inner cycle: shimmy).");
-  const char *const o[] = {"--start", "both", NULL};
-  const int rc = rep_run(r, REP_M_LIMIT_CYCLE, &cli_cmd_limit_cycle, "friction_cycles", 0,
-                         "where small and large starts end with dry friction", o);
-  if (rc == CLI_OK)
-    fputs("<p>Where each start ends: <a href=\"friction_cycles.csv\">friction_cycles.csv</a> "
-          "(bistable = 1: small and large disturbances end differently).</p>\n",
-          f);
+  shm_history_free(sim_run(r, "friction_small", small, NULL, NULL,
+                           "Dry friction: from a small disturbance (inside the inner cycle the "
+                           "motion sticks)."));
+  shm_history_free(sim_run(r, "friction_large", large, NULL, NULL,
+                           "Dry friction: from a large disturbance (outside the inner cycle: "
+                           "shimmy)."));
+  shm_cycles_result *c = rep_cycles(r, "friction_cycles",
+                                    "where small and large starts end with dry friction", NULL,
+                                    "both", 0, NULL, NULL, 0);
+  if (c)
+    rep_data(r, "friction_cycles", "(bistable = 1: small and large disturbances end "
+                                   "differently)");
   else
     rep_failed(r, "friction_cycles");
+  shm_cycles_free(c);
 }
 
 /* Is the gear at the published case "NAME=VALUE NAME=VALUE ..." (display
@@ -808,10 +777,11 @@ void sec_landing(rep_ctx *r) {
   rep_progress(r, "section: landing run");
   const struct shm_model_ext *ext = r->m->ext;
   const char *vars = ext ? ext->scenario_plot_vars : NULL;
-  const char *const o[] = {"--t-end", "1", vars ? "--plot-vars" : NULL, vars, NULL};
-  const int rc = rep_run(r, REP_M_SIM, &cli_cmd_simulate, "landing_run", 1,
-                         "the landing run, V and Fz varying with time", o);
-  if (rc == CLI_OK) {
+  shm_history *h = rep_simulate(r, "landing_run", "the landing run, V and Fz varying with time",
+                                0, NULL, NULL, "1", NULL, vars);
+  const int ok = h != NULL;
+  shm_history_free(h);
+  if (ok) {
     /* Say which case this is: the published one, or the gear's own. */
     const char *pcase = ext ? ext->scenario_paper_case : NULL;
     const int paper = pcase && at_case(r, pcase);

@@ -374,3 +374,172 @@ shm_continue_result *rep_continue(rep_ctx *r, const char *stem, const char *what
   }
   return res;
 }
+
+/* "STATE=VALUE[,STATE=VALUE...]" (SI) into x. */
+static int parse_states(const shm_model *m, const char *opt, const char *text, double *x,
+                        shm_error *err) {
+  char buf[512];
+  snprintf(buf, sizeof buf, "%s", text);
+  for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
+    char *eq = strchr(tok, '=');
+    if (!eq) {
+      shm_error_set(err, SHM_EPARSE, "%s %s: expected STATE=VALUE", opt, text);
+      return 0;
+    }
+    *eq = '\0';
+    const long k = shm_model_state_index(m, tok);
+    if (k < 0 || shm_parse_double(eq + 1, &x[k]) != 0) {
+      shm_error_set(err, SHM_EPARSE, "%s %s: no state '%s' or not a number", opt, text, tok);
+      return 0;
+    }
+  }
+  return 1;
+}
+
+shm_history *rep_simulate(rep_ctx *r, const char *stem, const char *what, size_t n_sets,
+                          const char *const *sets, const char *init, const char *t_end,
+                          const char *dt, const char *plot_vars) {
+  rep_cmdline cmd;
+  rep_cmd_start(r, &cmd, "simulate");
+  cmd_sets(&cmd, n_sets, sets);
+  if (init)
+    rep_cmd_opt(&cmd, "--init", init);
+  if (t_end)
+    rep_cmd_opt(&cmd, "--t-end", t_end);
+  if (dt)
+    rep_cmd_opt(&cmd, "--dt", dt);
+  if (plot_vars)
+    rep_cmd_opt(&cmd, "--plot-vars", plot_vars);
+  rep_cmd_finish(&cmd, stem, 1);
+  const double t0 = rep_now();
+  shm_error err;
+  shm_error_clear(&err);
+  shm_params *own;
+  const shm_params *ps = gear(r, n_sets, sets, &own, &err);
+  const shm_model *m = r->m;
+  double x0[SHM_SETTLE_MAX_STATES] = {0}, te = 4.0, h_dt = 1e-3;
+  const shm_ode_method *method = NULL;
+  shm_ode_options opt;
+  cli_args none;
+  memset(&none, 0, sizeof none);
+  char ode_text[256], settings[2048];
+  int ok = ps != NULL;
+  if (ok && (m->n_states > SHM_SETTLE_MAX_STATES || shm_model_initial_state(m, ps->value, x0))) {
+    shm_error_set(&err, SHM_EINVAL, "simulate: model %s found no initial state", m->name);
+    ok = 0;
+  }
+  ok = ok && (!init || parse_states(m, "--init", init, x0, &err));
+  if (ok && ((t_end && shm_parse_double(t_end, &te)) || (dt && shm_parse_double(dt, &h_dt)))) {
+    shm_error_set(&err, SHM_EPARSE, "simulate: --t-end or --dt is not a number");
+    ok = 0;
+  }
+  if (ok && cli_ode_settings(&none, m, NULL, &method, &opt, ode_text, sizeof ode_text) != CLI_OK) {
+    shm_error_set(&err, SHM_EINVAL, "simulate: no integrator for model %s", m->name);
+    ok = 0;
+  }
+  size_t col[16], n_col = 0;
+  if (ok && plot_vars) {
+    char buf[256];
+    snprintf(buf, sizeof buf, "%s", plot_vars);
+    for (char *tok = strtok(buf, ","); tok && n_col < 16; tok = strtok(NULL, ",")) {
+      const long ks = shm_model_state_index(m, tok), ko = shm_model_output_index(m, tok);
+      if (ks < 0 && ko < 0) {
+        shm_error_set(&err, SHM_EINVAL, "--plot-vars %s: no state or output '%s'", plot_vars,
+                      tok);
+        ok = 0;
+        break;
+      }
+      col[n_col++] = ks >= 0 ? 1 + (size_t)ks : 1 + m->n_states + (size_t)ko;
+    }
+  }
+  shm_history *h = NULL;
+  if (ok) {
+    shm_simulation_settings(settings, sizeof settings, m, method, &opt, x0, te, h_dt);
+    ok = shm_simulate_history(m, ps->value, method, &opt, x0, te, h_dt, &h, &err) == SHM_OK;
+  }
+  char path[1400];
+  rep_path(r, stem, "svg", path, sizeof path);
+  if (ok && (n_col ? plot_simulation_vars(path, m, h->n, h->rows, n_col, col)
+                   : plot_simulation(path, m, h->n, h->rows)) != CLI_OK) {
+    plot_failed(&err, stem);
+    ok = 0;
+  }
+  ok = ok && shm_simulation_write_csv(h, ps, settings, rep_path(r, stem, "csv", path, sizeof path),
+                                      &err) == SHM_OK;
+  shm_params_destroy(own);
+  rep_done(r, REP_M_SIM, stem, what, &cmd, ok ? NULL : &err, t0);
+  if (!ok) {
+    shm_history_free(h);
+    return NULL;
+  }
+  return h;
+}
+
+shm_cycles_result *rep_cycles(rep_ctx *r, const char *stem, const char *what, const char *sweep,
+                              const char *start, int warm, const char *settle_tol,
+                              const char *family, int plot) {
+  rep_cmdline cmd;
+  rep_cmd_start(r, &cmd, "limit-cycle");
+  if (sweep)
+    rep_cmd_opt(&cmd, "--sweep", sweep);
+  rep_cmd_opt(&cmd, "--start", start);
+  if (warm)
+    rep_cmd_word(&cmd, "--warm");
+  if (settle_tol)
+    rep_cmd_opt(&cmd, "--settle-tol", settle_tol);
+  if (family)
+    rep_cmd_opt(&cmd, "--family", family);
+  rep_cmd_finish(&cmd, stem, plot);
+  const double t0 = rep_now();
+  shm_error err;
+  shm_error_clear(&err);
+  shm_cycles_options o = shm_cycles_options_default();
+  o.control.threads = r->common->threads;
+  int ok = 1;
+  if (sweep)
+    ok = shm_sweep_parse(r->m, sweep, "--sweep", &o.sweep[o.n_sweeps++], &err) == SHM_OK;
+  if (ok && family)
+    ok = shm_sweep_parse(r->m, family, "--family", &o.sweep[o.n_sweeps++], &err) == SHM_OK;
+  o.starts = !strcmp(start, "small")   ? SHM_CYCLES_START_SMALL
+             : !strcmp(start, "large") ? SHM_CYCLES_START_LARGE
+                                       : SHM_CYCLES_START_BOTH;
+  o.warm = warm;
+  if (ok && settle_tol && shm_parse_double(settle_tol, &o.settle_tol)) {
+    shm_error_set(&err, SHM_EPARSE, "--settle-tol %s: not a number", settle_tol);
+    ok = 0;
+  }
+  cli_args none;
+  memset(&none, 0, sizeof none);
+  char ode_text[256];
+  if (ok && cli_ode_settings(&none, r->m, NULL, &o.method, &o.ode, ode_text, sizeof ode_text) !=
+                CLI_OK) {
+    shm_error_set(&err, SHM_EINVAL, "limit-cycle: no integrator for model %s", r->m->name);
+    ok = 0;
+  }
+  shm_cycles_result *res = NULL;
+  ok = ok && shm_cycles_run(r->ps, &o, &res, &err) == SHM_OK;
+  for (size_t i = 0; ok && i < res->n_rows; i++)
+    if (res->status[i] != SHM_OK) {
+      shm_error_set(&err, res->status[i], "limit-cycle: point %zu (%s start): %s",
+                    i / res->n_starts + 1, shm_cycles_start_name(res->start[i]),
+                    res->message[i] ? res->message[i] : shm_strerror(res->status[i]));
+      ok = 0;
+    }
+  char path[1400];
+  if (ok && plot &&
+      plot_cycles(rep_path(r, stem, "svg", path, sizeof path), r->ps, &o, family != NULL, res) !=
+          CLI_OK) {
+    plot_failed(&err, stem);
+    ok = 0;
+  }
+  ok = ok && shm_cycles_write_csv(res, r->ps, &o, rep_path(r, stem, "csv", path, sizeof path),
+                                  &err) == SHM_OK;
+  for (size_t i = 0; i < o.n_sweeps; i++)
+    shm_sweep_free(&o.sweep[i]);
+  rep_done(r, REP_M_LIMIT_CYCLE, stem, what, &cmd, ok ? NULL : &err, t0);
+  if (!ok) {
+    shm_cycles_free(res);
+    return NULL;
+  }
+  return res;
+}
