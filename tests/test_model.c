@@ -159,6 +159,50 @@ static void test_roles(const shm_model *m) {
   CHECK(shm_role_kind_of(SHM_ROLE_PARAM_END_) == SHM_ROLE_KIND_NONE);
 }
 
+/* The paper's claims of a model (model_ext.h) are well formed: texts given,
+ * a known quantity, roles the model has, checks on values the quantity
+ * yields. The somieski claims' closed forms give the paper's numbers at
+ * Table 1: eq. (39) 338 rad/s at k = -40, V = 100 (s. 4) and the real-root
+ * boundary e = -0.378 m at c = -5e4 (s. 3). */
+static void test_paper_claims(const shm_model *m) {
+  const shm_paper_claims *pc = m->ext ? m->ext->paper : NULL;
+  if (!pc)
+    return;
+  CHECK(pc->reference != NULL && pc->n_claims > 0);
+  shm_params *d = shm_params_create(m);
+  CHECK_STATUS(shm_params_finish(d, NULL), SHM_OK);
+  size_t n_ref = 0;
+  for (size_t i = 0; i < pc->n_claims; i++) {
+    const shm_paper_claim *c = &pc->claim[i];
+    CHECK(c->statement && c->paper && c->tolerance && c->computed);
+    CHECK(c->quantity >= SHM_CLAIM_EIG_PAIR_AND_REAL && c->quantity <= SHM_CLAIM_CYCLE_OMEGA_AT);
+    CHECK(c->role == SHM_ROLE_NONE || shm_model_role(m, c->role) >= 0);
+    CHECK(c->role2 == SHM_ROLE_NONE || shm_model_role(m, c->role2) >= 0);
+    CHECK(c->n_at <= SHM_CLAIM_MAX_AT && c->n_fam <= SHM_CLAIM_MAX_AT);
+    CHECK(c->check[0].kind != 0);
+    for (size_t j = 0; j < SHM_CLAIM_MAX_CHECKS && c->check[j].kind; j++)
+      CHECK(c->check[j].i < 16 && c->check[j].j < 16 && c->check[j].kind <= SHM_CHECK_DECREASING);
+    if (!c->reference || m != shm_model_find("somieski"))
+      continue;
+    double p[SHM_MAX_PARAMS];
+    for (size_t k = 0; k < m->n_params; k++)
+      p[k] = d->value[k];
+    if (c->quantity == SHM_CLAIM_DF_OMEGA_AT) {
+      p[SHM_SOM_V] = c->at[0];
+      p[SHM_SOM_K] = c->at[1];
+      CHECK_CLOSE(c->reference(p), 338, 0, 0.5); /* eq. (39), s. 4 */
+      n_ref++;
+    } else if (c->quantity == SHM_CLAIM_REAL_BOUNDARY_REFERENCE) {
+      p[SHM_SOM_C] = -5e4;
+      CHECK_CLOSE(c->reference(p), -0.378, 0, 0.0005); /* s. 3 */
+      n_ref++;
+    }
+  }
+  if (m == shm_model_find("somieski"))
+    CHECK(n_ref == 2);
+  shm_params_destroy(d);
+}
+
 int main(void) {
   const shm_model *m = shm_model_find("somieski");
   CHECK(m != NULL);
@@ -177,6 +221,7 @@ int main(void) {
     CHECK(shm_model_find(mi->name) == mi);
     CHECK(mi->n_switch == 0 || (mi->switching && mi->switch_names));
     test_roles(mi);
+    test_paper_claims(mi);
     /* Every built-in model has the roles the studies need. */
     CHECK(shm_model_role(mi, SHM_ROLE_SPEED) >= 0);
     CHECK(shm_model_role(mi, SHM_ROLE_TORSION_ANGLE) >= 0);

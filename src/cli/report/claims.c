@@ -35,9 +35,11 @@ static double to_display(const rep_ctx *r, long i, double si) {
  * (display units) replaced. */
 static double reference_at(const rep_ctx *r, const shm_paper_claim *c, double V, double k) {
   double p[SHM_MAX_PARAMS];
+  const long ik = role_param(r, SHM_ROLE_TORSION_DAMPING);
+  if (r->iV < 0 || ik < 0)
+    return NAN;
   memcpy(p, r->ps->value, r->m->n_params * sizeof *p);
   p[r->iV] = to_si(r, r->iV, V);
-  const long ik = role_param(r, SHM_ROLE_TORSION_DAMPING);
   p[ik] = to_si(r, ik, k);
   return c->reference(p);
 }
@@ -53,7 +55,7 @@ typedef struct {
 static double critical_with(rep_ctx *r, crit_with *cache, shm_role role, double value,
                             char *source, size_t len) {
   const long i = role_param(r, role);
-  if (i < 0)
+  if (i < 0 || r->iV < 0)
     return NAN;
   char stem[64], set[96], range[96], what[200];
   snprintf(stem, sizeof stem, "critical_%s%g", r->m->params[i].name, value);
@@ -178,6 +180,10 @@ static void boundary_quantity(const rep_ctx *r, const shm_paper_claim *c, measur
   if (!p)
     return;
   const long iy = role_param(r, c->role), ifam = role_param(r, c->role2);
+  if (iy < 0 || ifam < 0 || r->iV < 0) {
+    free(p);
+    return;
+  }
   switch (c->quantity) {
   case SHM_CLAIM_BOUNDARY_LOWEST_SPEED: {
     double vmin = NAN;

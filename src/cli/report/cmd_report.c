@@ -308,21 +308,22 @@ const cli_command cli_cmd_report = {
     .summary = "every analysis of the paper on one gear, as an HTML report",
     .usage = "[--params gear.ini] [--set NAME=VALUE ...] [--speeds VMIN:VMAX] --out DIR",
     .details =
-        "Runs the other commands on the gear and writes DIR/index.html with an SVG per figure\n"
-        "and the CSV behind every figure and table, relative links only (one self-contained\n"
+        "Runs every analysis (the library's studies) on the gear and writes DIR/index.html\n"
+        "with an SVG per figure, the CSV behind every figure and table, and under each the\n"
+        "shimmy command line that reproduces it; relative links only (one self-contained\n"
         "folder): the parameters with their sources; eigenvalues against V and the unstable\n"
         "region (Fig. 3); critical speeds and the damping needed up to VMAX; stability\n"
         "boundaries with families (Figs. 4-6); time histories and phase portraits (Figs. 7-9);\n"
         "limit cycles from simulation (Figs. 10-11); describing functions and the cycles they\n"
         "predict, with simulated points (Figs. 14-16); the bifurcation diagram from\n"
-        "continuation; dry friction and the landing run for models that have them; the\n"
+        "continuation; dry friction and the scenario run for models that have them; the\n"
         "methods with their measured cost (Table 2); and a validation table: the paper's\n"
         "statements for the nominal gear and the agreement between methods, as numbers.\n"
         "A gear stable over the range gets plain statements instead of empty figures.\n"
         "Progress goes to standard error. The folder is written beside DIR and renamed into\n"
         "place at the end (an earlier report at DIR is replaced; any other existing folder\n"
         "is refused). Exit status 1 if a run failed (the report is still written, the\n"
-        "failed parts marked with the run's error message, and standard error says so).\n"
+        "failed parts marked with the study's error message, and standard error says so).\n"
         "Simulated cycles are compared only where the run settled (outcome \"cycle\"); a\n"
         "check with nothing settled to compare is \"n/a\", with the reason. Example:\n"
         "  shimmy report --params examples/nominal.ini --out report",

@@ -21,7 +21,10 @@
  *                 the gear with extra assignments, the folder
  *   studies.c     the runs of the studies, each writing its CSV and figure
  *   results.c     the results kept, and the row views the validation reads
- *   sections.c    the analyses, one function per section of the report
+ *   sections.c    what the sections share; the gear's parameters; Table 2
+ *   sec_linear.c  eigenvalues, critical speeds, damping needed, boundaries
+ *   sec_cycles.c  simulations, limit cycles, dry friction, the scenario run
+ *   sec_df.c      describing functions, continuation
  *   claims.c      the paper's statements (the model's claims) evaluated
  *   validation.c  the agreement between the methods, the validation table
  *   cmd_report.c  the command: options, order of the sections, the page */
@@ -184,8 +187,8 @@ void sec_time_histories(rep_ctx *r);
 void sec_limit_cycles(rep_ctx *r);
 void sec_describing(rep_ctx *r);
 void sec_continuation(rep_ctx *r);
-void sec_friction(rep_ctx *r); /* only models with a dry-friction parameter Md */
-void sec_landing(rep_ctx *r);  /* only the landing model */
+void sec_friction(rep_ctx *r); /* models with a friction moment (SHM_ROLE_FRICTION_MOMENT) */
+void sec_landing(rep_ctx *r);  /* models with a scenario start (m->initial) */
 void sec_methods(rep_ctx *r);  /* Table 2 with the measured costs */
 
 /* The validation: the paper's statements (nominal gear) and the agreement

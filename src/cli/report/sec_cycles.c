@@ -1,0 +1,244 @@
+/* sec_cycles.c: the nonlinear sections of the report by simulation: time
+ * histories and phase portraits (Figs. 7-9), limit cycles over the speed and
+ * the damping (Figs. 10-11), dry friction's inner cycle (models with a
+ * friction moment) and the scenario run (models with a scenario start, e.g.
+ * the landing run of Fig. 17). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sections.h"
+#include "shimmy/model_ext.h"
+
+/* ---- time histories ------------------------------------------------------ */
+
+/* A simulation of the gear (or with `extra_set`) from `init`; a short run
+ * (t_end given) is sampled finer. Its figure, or the failure. */
+static shm_history *sim_run(rep_ctx *r, const char *stem, const char *init,
+                            const char *extra_set, const char *t_end, const char *cap) {
+  const char *sets[] = {extra_set};
+  shm_history *h = rep_simulate(r, stem, cap, extra_set ? 1 : 0, sets, init, t_end,
+                                t_end ? "0.0002" : NULL, NULL);
+  if (h)
+    rep_figure(r, stem, cap);
+  else
+    rep_failed(r, stem);
+  return h;
+}
+
+void sec_time_histories(rep_ctx *r) {
+  rep_section(r, "simulation", "4. Time histories and phase portraits (Figs. 7\u20139)");
+  FILE *f = r->body;
+  rep_progress(r, "section: time histories");
+  const char *x0 = r->m->states[0].name;
+  char small[64], large[64], cap[400], kset[64];
+  sec_fmt(small, sizeof small, "%s=0.01", x0);
+  sec_fmt(large, sizeof large, "%s=1", x0);
+  const double V = sec_pval(r, r->iV);
+  fprintf(f, "<p>The nonlinear model integrated for 4 s (Dormand\u2013Prince 5(4), every "
+             "switching surface of the tyre laws located) at the gear's speed V = %g m/s, from a "
+             "small (%s<sub>0</sub> = 0.01) and a large (%s<sub>0</sub> = 1) disturbance. At "
+             "these parameters the linearised gear is <strong>%s</strong>.</p>\n",
+          V, x0, x0, r->unstable_at_V ? "unstable" : "stable");
+  /* The damped (stable) contrast case of the paper: k = -100 for the nominal gear. */
+  if (r->has_k && r->unstable_at_V) {
+    const double kd = r->k < 0 ? 10 * r->k : -100.0;
+    sec_fmt(kset, sizeof kset, "%s=%.10g", sec_pname(r, r->ik), kd);
+    const int st = sec_max_re_at(r, r->ik, kd) < 0;
+    snprintf(cap, sizeof cap,
+             "Fig. 7. Stronger damping, k = %g %s (%s at V = %g m/s), from %s0 = 0.01, first "
+             "0.5 s: the response %s.",
+             kd, sec_punit(r, r->ik), st ? "linearly stable" : "still linearly unstable", V, x0,
+             st ? "decays" : "grows");
+    r->res->sim_damped = sim_run(r, "sim_damped", small, kset, "0.5", cap);
+    const long ia = shm_model_role(r->m, SHM_ROLE_SLIP_ANGLE);
+    const double amax =
+        ia < 0 ? NAN
+               : rep_history_max_abs(r->res->sim_damped, 1 + r->m->n_states + (size_t)ia, 0.0);
+    const double delta = sec_pval(r, shm_model_role(r->m, SHM_ROLE_SATURATION_SLIP));
+    if (isfinite(amax) && isfinite(delta))
+      fprintf(f, "<p>Largest slip angle of this run: |\u03b1| = %.3g rad, %s \u03b4 = %.3g rad: "
+                 "the tyre laws stay %s, so this is %s the linear response.</p>\n",
+              amax, amax < delta * M_PI / 180 ? "below" : "above", delta * M_PI / 180,
+              amax < delta * M_PI / 180 ? "linear" : "partly saturated",
+              amax < delta * M_PI / 180 ? "also" : "not");
+  }
+  char kk[64] = "";
+  if (r->has_k)
+    snprintf(kk, sizeof kk, " (k = %g)", r->k);
+  snprintf(cap, sizeof cap, "Fig. 8. The gear as given%s, from %s0 = 0.01 rad: %s.", kk, x0,
+           r->unstable_at_V ? "the motion grows to the limit cycle (from inside)"
+                            : "the motion decays");
+  r->res->sim_small = sim_run(r, "sim_small", small, NULL, NULL, cap);
+  snprintf(cap, sizeof cap, "Fig. 9. The gear as given%s, from %s0 = 1 rad: %s.", kk, x0,
+           r->unstable_at_V ? "the motion shrinks to the same limit cycle (from outside)"
+                            : "the motion decays");
+  r->res->sim_large = sim_run(r, "sim_large", large, NULL, NULL, cap);
+  const double a_small = rep_history_max_abs(r->res->sim_small, 1, 3.5);
+  const double a_large = rep_history_max_abs(r->res->sim_large, 1, 3.5);
+  if (isfinite(a_small) && isfinite(a_large))
+    fprintf(f, "<p>Over the last 0.5 s: max |%s| = %.5g rad from the small start, %.5g rad from "
+               "the large one.</p>\n",
+            x0, a_small, a_large);
+}
+
+/* ---- limit cycles from simulation ---------------------------------------- */
+
+
+void sec_limit_cycles(rep_ctx *r) {
+  rep_section(r, "limit-cycles", "5. Limit cycles from simulation (Figs. 10\u201311)");
+  FILE *f = r->body;
+  if (!r->has_V) {
+    html_note(f, "note", "This model has no speed parameter V.");
+    return;
+  }
+  rep_progress(r, "section: limit cycles from simulation");
+  const double v0 = fmax(10.0, r->v_lo);
+  char sweep[96];
+  sec_fmt(sweep, sizeof sweep, "%s=%.17g:%.17g:%d", sec_pname(r, r->iV), v0, r->v_hi,
+      sec_npoints(v0, r->v_hi, r->unstable_somewhere ? 2 : 5, r->unstable_somewhere ? 100 : 60));
+  if (!r->unstable_somewhere) {
+    /* Check from large disturbances that nothing else attracts. */
+    shm_cycles_result *t = rep_cycles(r, "limit_cycles_sim",
+                                      "simulations from small and large starts over V", sweep,
+                                      "both", 0, "1e-5", NULL, 0);
+    r->res->cycles = t;
+    if (!t) {
+      rep_failed(r, "limit_cycles_sim");
+      return;
+    }
+    size_t n_dec = 0, n_cyc = 0, n = t->n_rows;
+    for (size_t i = 0; i < n; i++) {
+      n_dec += t->outcome[i] == SHM_SETTLE_DECAYED;
+      n_cyc += t->outcome[i] == SHM_SETTLE_CYCLE;
+    }
+    r->n_sim = n;
+    r->n_sim_decayed = n_dec;
+    char what[700];
+    if (n_dec == n) {
+      snprintf(what, sizeof what,
+               "simulated from %s0 = 0.01 and 1 at %zu speeds, all %zu runs decayed to the "
+               "straight run (no large-amplitude cycle either).",
+               r->m->states[0].name, n / 2, n);
+      sec_no_instability_note(r, what);
+    } else {
+      snprintf(what, sizeof what,
+               "Linearly stable at every speed from %g to %g m/s, but of the simulations from "
+               "%s0 = 0.01 and 1 at %zu speeds only %zu of %zu decayed: %zu settled on a "
+               "cycle (a large disturbance that does not die out: subcritical shimmy) and %zu "
+               "did not settle in the simulated time (outcome not-settled: a slow transient or "
+               "a cycle not yet reached, not a settled value); see the CSV.",
+               r->v_lo, r->v_hi, r->m->states[0].name, n / 2, n_dec, n, n_cyc,
+               n - n_dec - n_cyc);
+      html_note(f, "bad", what);
+    }
+    rep_data(r, "limit_cycles_sim", NULL);
+    return;
+  }
+  fputs("<p>Each point simulated from the large disturbance until successive cycles agree "
+        "(relative 1e-5 at the Poincar\u00e9 section \u03c8\u0307 = 0), each speed starting "
+        "from the previous speed's cycle; amplitudes are half the peak-to-peak over the last "
+        "cycle. One curve per damping value.</p>\n",
+        f);
+  r->res->cycles = rep_cycles(r, "limit_cycles_sim",
+                              "limit-cycle amplitude and frequency over V and k", sweep, "large",
+                              1, "1e-5", r->has_k ? r->k_family_spec : NULL, 1);
+  if (r->res->cycles)
+    rep_figure(r, "limit_cycles_sim",
+               "Figs. 10\u201311. Limit-cycle amplitudes of \u03c8 and \u03b1 and the "
+               "frequency \u03c9 against V from simulation, one curve per k (no point: the "
+               "motion decayed).");
+  else
+    rep_failed(r, "limit_cycles_sim");
+}
+
+/* ---- models with more: dry friction, landing ------------------------------ */
+
+void sec_friction(rep_ctx *r) {
+  if (r->iMd < 0)
+    return;
+  rep_section(r, "friction", "Dry friction: the inner, unstable limit cycle");
+  FILE *f = r->body;
+  const double md = sec_pval(r, r->iMd);
+  if (!(md > 0)) {
+    html_note(f, "note", "This gear has no dry friction (Md = 0). With Md > 0 (--set Md=...) "
+                         "this section shows the inner, unstable limit cycle that separates "
+                         "decaying small disturbances from large ones that grow to shimmy.");
+    return;
+  }
+  rep_progress(r, "section: dry friction");
+  const char *x0 = r->m->states[0].name;
+  char small[64], large[64];
+  sec_fmt(small, sizeof small, "%s=0.01", x0);
+  sec_fmt(large, sizeof large, "%s=1", x0);
+  shm_history_free(sim_run(r, "friction_small", small, NULL, NULL,
+                           "Dry friction: from a small disturbance (inside the inner cycle the "
+                           "motion sticks)."));
+  shm_history_free(sim_run(r, "friction_large", large, NULL, NULL,
+                           "Dry friction: from a large disturbance (outside the inner cycle: "
+                           "shimmy)."));
+  shm_cycles_result *c = rep_cycles(r, "friction_cycles",
+                                    "where small and large starts end with dry friction", NULL,
+                                    "both", 0, NULL, NULL, 0);
+  if (c)
+    rep_data(r, "friction_cycles", "(bistable = 1: small and large disturbances end "
+                                   "differently)");
+  else
+    rep_failed(r, "friction_cycles");
+  shm_cycles_free(c);
+}
+
+/* Is the gear at the published case "NAME=VALUE NAME=VALUE ..." (display
+ * units)? */
+static int at_case(const rep_ctx *r, const char *spec) {
+  char buf[256];
+  snprintf(buf, sizeof buf, "%s", spec);
+  int same = 1;
+  for (char *tok = strtok(buf, " "); tok && same; tok = strtok(NULL, " ")) {
+    char *eq = strchr(tok, '=');
+    double v;
+    if (!eq)
+      return 0;
+    *eq = '\0';
+    const long i = shm_model_param_index(r->m, tok);
+    same = i >= 0 && !shm_parse_double(eq + 1, &v) && fabs(sec_pval(r, i) - v) < 1e-9;
+  }
+  return same;
+}
+
+void sec_landing(rep_ctx *r) {
+  if (!r->m->initial)
+    return;
+  rep_section(r, "landing", "The landing run (Fig. 17)");
+  rep_progress(r, "section: landing run");
+  const struct shm_model_ext *ext = r->m->ext;
+  const char *vars = ext ? ext->scenario_plot_vars : NULL;
+  shm_history *h = rep_simulate(r, "landing_run", "the landing run, V and Fz varying with time",
+                                0, NULL, NULL, "1", NULL, vars);
+  const int ok = h != NULL;
+  shm_history_free(h);
+  if (ok) {
+    /* Say which case this is: the published one, or the gear's own. */
+    const char *pcase = ext ? ext->scenario_paper_case : NULL;
+    const int paper = pcase && at_case(r, pcase);
+    char other[300] = "";
+    if (pcase && !paper) {
+      size_t len = (size_t)snprintf(other, sizeof other, "; the paper's case is");
+      char buf[256];
+      snprintf(buf, sizeof buf, "%s", pcase);
+      for (char *tok = strtok(buf, " "); tok && len < sizeof other; tok = strtok(NULL, " "))
+        len += (size_t)snprintf(other + len, sizeof other - len, " --set %s", tok);
+    }
+    char cap[900];
+    snprintf(cap, sizeof cap,
+             "Fig. 17. The landing run at the gear's parameters (k = %g, \u03ba = %.6g, "
+             "\u03c8\u2080 = %g): %s over the first second%s.",
+             sec_pval(r, shm_model_role(r->m, SHM_ROLE_TORSION_DAMPING)), sec_pval(r, r->ikappa),
+             sec_pval(r, r->ipsi0),
+             ext && ext->scenario_vars_text ? ext->scenario_vars_text : "the states",
+             paper ? " (the paper's case)" : other);
+    rep_figure(r, "landing_run", cap);
+  } else
+    rep_failed(r, "landing_run");
+}

@@ -1,0 +1,192 @@
+/* sec_df.c: the describing-function section (Figs. 13-16: the model's
+ * block diagram, exact and polynomial describing functions, the cycles they
+ * predict compared with simulation) and the bifurcation diagram by
+ * continuation (equilibria, Hopf points, cycles; the Hopf curve in (V, k)). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sections.h"
+#include "shimmy/model_ext.h"
+
+/* ---- describing functions ------------------------------------------------ */
+
+void sec_describing(rep_ctx *r) {
+  rep_section(r, "df", "6. Describing functions and the limit cycles they predict "
+                       "(Figs. 13\u201316)");
+  FILE *f = r->body;
+  if (r->m->n_nonlin == 0) {
+    html_note(f, "note", "This model declares no static nonlinearities: describing functions "
+                         "do not apply.");
+    return;
+  }
+  rep_progress(r, "section: describing functions");
+  const struct shm_model_ext *ext = r->m->ext;
+  if (ext && ext->df_block_diagram_html)
+    fputs(ext->df_block_diagram_html, f);
+  fputs("<p>Harmonic balance finds the amplitudes A of the nonlinearities' input at which the "
+        "quasi-linear system has a pair \u00b1i\u03c9: the predicted limit cycles. Exact "
+        "describing functions, and the paper's route: polynomial fits in A (degree 2, over "
+        "the amplitudes of interest).</p>\n",
+        f);
+  char sweep[96], lo[40], hi[40];
+  sec_num(lo, sizeof lo, r->v_lo);
+  sec_num(hi, sizeof hi, r->v_hi);
+  const char *fam = r->has_k ? r->k_family_spec : NULL;
+  if (!r->unstable_somewhere) {
+    shm_df_result *fn = rep_df(r, "df_functions", "the describing functions and their fits",
+                               NULL, NULL, 0, NULL, 1);
+    if (fn)
+      rep_figure(r, "df_functions",
+                 "Fig. 14. The describing functions of the tyre laws (exact) and their "
+                 "polynomial fits.");
+    else
+      rep_failed(r, "df_functions");
+    shm_df_free(fn);
+    snprintf(sweep, sizeof sweep, "%s=%s:%s:%d", sec_pname(r, r->iV), lo, hi,
+             sec_npoints(r->v_lo, r->v_hi, 1, 200));
+    shm_df_result *d = rep_df(r, "df_exact", "harmonic balance over V at the gear's parameters",
+                              sweep, NULL, 0, NULL, 0);
+    r->res->df_exact = d;
+    if (!d) {
+      rep_failed(r, "df_exact");
+      return;
+    }
+    const size_t n = d->n_cycles_total;
+    char what[300];
+    if (n == 0)
+      snprintf(what, sizeof what,
+               "the harmonic balance with the exact describing functions predicts no limit "
+               "cycle at any speed either.");
+    else
+      snprintf(what, sizeof what,
+               "but the harmonic balance predicts %zu cycle(s) over the speeds (see "
+               "df_exact.csv): large-amplitude cycles around a stable equilibrium bound its "
+               "basin.",
+               n);
+    sec_no_instability_note(r, what);
+    return;
+  }
+  snprintf(sweep, sizeof sweep, "%s=%s:%s:%d", sec_pname(r, r->iV), lo, hi,
+           sec_npoints(r->v_lo, r->v_hi, 5, 60));
+  r->res->df_exact = rep_df(r, "df_exact",
+                            "exact describing functions, cycles over V and k, with simulation",
+                            sweep, fam, 0, "1e-5", 1);
+  if (r->res->df_exact)
+    rep_figure(r, "df_exact",
+               "Figs. 14\u201316. The describing functions and their fits (Fig. 14); frequency "
+               "(Fig. 15) and amplitude of \u03b1 (Fig. 16) of the predicted cycles against V "
+               "with the exact describing functions, one curve per k; markers: the cycle "
+               "reached by simulation.");
+  else
+    rep_failed(r, "df_exact");
+  snprintf(sweep, sizeof sweep, "%s=%s:%s:%d", sec_pname(r, r->iV), lo, hi,
+           sec_npoints(r->v_lo, r->v_hi, 1, 200));
+  r->res->df_poly =
+      rep_df(r, "df_poly",
+             "polynomial describing functions (the paper's closed form), over V and k", sweep,
+             fam, 1, NULL, 1);
+  if (r->res->df_poly)
+    rep_figure(r, "df_poly",
+               "Figs. 15\u201316 as in the paper: the same with the polynomial fits of the "
+               "describing functions. The fit holds over the amplitudes it was fitted to; "
+               "beyond, the predicted amplitude saturates.");
+  else
+    rep_failed(r, "df_poly");
+}
+
+/* ---- continuation --------------------------------------------------------- */
+
+void sec_continuation(rep_ctx *r) {
+  rep_section(r, "continuation", "7. Bifurcation diagram by continuation");
+  FILE *f = r->body;
+  if (!r->has_V) {
+    html_note(f, "note", "This model has no speed parameter V.");
+    return;
+  }
+  rep_progress(r, "section: continuation");
+  fputs("<p>Pseudo-arclength continuation of the equilibrium in V; Hopf points (HB) located, "
+        "with the first Lyapunov coefficient l1 (negative: supercritical, a stable cycle is "
+        "born); the periodic orbits from each Hopf point by single shooting, with Floquet "
+        "multipliers for their stability and fold (LP), period-doubling (PD) and torus (NS) "
+        "tests. Stable solid, unstable dashed.</p>\n",
+        f);
+  char param[96], uz[96] = "", lo[40], hi[40];
+  const double uzv[] = {30, 50, 70, 90};
+  for (size_t i = 0; i < 4; i++)
+    if (uzv[i] > r->v_lo && uzv[i] < r->v_hi)
+      snprintf(uz + strlen(uz), sizeof uz - strlen(uz), "%s%g", uz[0] ? "," : "", uzv[i]);
+  snprintf(param, sizeof param, "%s=%s:%s", sec_pname(r, r->iV), sec_num(lo, sizeof lo, r->v_lo),
+           sec_num(hi, sizeof hi, r->v_hi));
+  /* No Hopf point in range: the equilibria alone. */
+  const int cycles = r->unstable_somewhere;
+  shm_continue_result *c =
+      rep_continue(r, "continuation", "equilibria, Hopf points and cycles over V", param, NULL,
+                   cycles && uz[0] ? uz : NULL, cycles, 1);
+  r->res->cont = c;
+  if (!c) {
+    rep_failed(r, "continuation");
+    return;
+  }
+  size_t n_special = 0, n_rows = 0;
+  double re_lo = NAN, re_hi = NAN;
+  rep_crow *rows = rep_cont_rows(c, &n_rows);
+  for (size_t i = 0; i < n_rows; i++) {
+    const rep_crow *w = &rows[i];
+    if (!(re_lo <= w->max_re))
+      re_lo = w->max_re;
+    if (!(re_hi >= w->max_re))
+      re_hi = w->max_re;
+    if (!*w->type || !strcmp(w->type, "EP") || !strcmp(w->type, "UZ"))
+      continue;
+    if (n_special++ == 0)
+      fputs("<table>\n<tr><th>branch</th><th>type</th><th>V [m/s]</th><th>\u03c9 [rad/s]</th>"
+            "<th>\u03c8 amp. [rad]</th><th>\u03b1 amp. [rad]</th><th>l1</th></tr>\n",
+            f);
+    fputs("<tr><td>", f);
+    html_text(f, w->kind);
+    fputs("</td><td>", f);
+    html_text(f, w->type);
+    fputs("</td><td class=\"n\">", f);
+    html_textf(f, "%.6g", shm_param_to_display(r->m, c->param, w->param));
+    fputs("</td><td class=\"n\">", f);
+    html_textf(f, "%.6g", w->omega);
+    fputs("</td><td class=\"n\">", f);
+    html_textf(f, "%.4g", w->psi_amp);
+    fputs("</td><td class=\"n\">", f);
+    html_textf(f, "%.4g", w->alpha_amp);
+    fputs("</td><td class=\"n\">", f);
+    html_textf(f, "%.4g", w->l1);
+    fputs("</td></tr>\n", f);
+  }
+  free(rows);
+  if (n_special)
+    fputs("</table>\n", f);
+  if (n_special == 0) {
+    char what[300];
+    snprintf(what, sizeof what,
+             "continuation of the equilibrium finds no Hopf point and no other bifurcation in "
+             "the range (max Re \u03bb from %.4g to %.4g 1/s along the branch).",
+             re_lo, re_hi);
+    sec_no_instability_note(r, what);
+    rep_data(r, "continuation", NULL);
+  } else {
+    rep_figure(r, "continuation",
+               "Bifurcation diagram: amplitudes of the equilibrium (0) and of the periodic "
+               "orbits against V at the gear's parameters; stable solid, unstable dashed.");
+  }
+  if (r->has_k && r->unstable_somewhere) {
+    char p2[96], kl[40];
+    const double klo = fmin(-60.0, 1.5 * r->k);
+    snprintf(p2, sizeof p2, "%s=%s:0", sec_pname(r, r->ik), sec_num(kl, sizeof kl, klo));
+    r->res->hopf = rep_continue(r, "hopf_curve", "the Hopf curve in the (V, k) plane", param, p2,
+                                NULL, 1, 1);
+    if (r->res->hopf)
+      rep_figure(r, "hopf_curve",
+                 "The Hopf point continued in (V, k): the stability boundary by a third "
+                 "method (compare Fig. 5 at the gear's \u03c3).");
+    else
+      rep_failed(r, "hopf_curve");
+  }
+}

@@ -1,0 +1,249 @@
+/* sec_linear.c: the linear sections of the report: eigenvalues against
+ * speed and over the (V, e) plane (Fig. 3), the critical speeds, the damping
+ * needed up to the highest speed, and the stability boundaries with their
+ * families (Figs. 4-6). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sections.h"
+
+/* ---- eigenvalues, critical speeds, damping needed ----------------------- */
+
+static void describe_crossings(rep_ctx *r) {
+  FILE *f = r->body;
+  const double mr_lo = sec_max_re_at(r, r->iV, r->v_lo);
+  if (r->n_crit == 0) {
+    char msg[512];
+    if (mr_lo < 0)
+      snprintf(msg, sizeof msg,
+               "Stable at every speed from %g to %g m/s: no eigenvalue crosses the imaginary "
+               "axis in this range (max Re \u03bb at %g m/s: %.4g 1/s).",
+               r->v_lo, r->v_hi, r->v_lo, mr_lo);
+    else
+      snprintf(msg, sizeof msg,
+               "Unstable at every speed from %g to %g m/s (max Re \u03bb at %g m/s: %.4g 1/s).",
+               r->v_lo, r->v_hi, r->v_lo, mr_lo);
+    html_note(f, mr_lo < 0 ? "good" : "bad", msg);
+    return;
+  }
+  fputs("<table>\n<tr><th>critical speed V [m/s]</th><th>\u03c9 [rad/s]</th>"
+        "<th>stability change with increasing V</th></tr>\n",
+        f);
+  for (size_t i = 0; i < r->n_crit; i++) {
+    fputs("<tr><td class=\"n\">", f);
+    html_textf(f, "%.6g", r->crit_V[i]);
+    fputs("</td><td class=\"n\">", f);
+    html_textf(f, "%.6g", r->crit_omega[i]);
+    fputs("</td><td>", f);
+    html_text(f, r->crit_change[i]);
+    fputs("</td></tr>\n", f);
+  }
+  fputs("</table>\n", f);
+  char msg[512];
+  snprintf(msg, sizeof msg,
+           "At the gear's parameters the equilibrium %s: it is %s at %g m/s; the first change "
+           "is at V = %.5g m/s (\u03c9 = %.5g rad/s, %s).",
+           r->unstable_somewhere ? "loses stability inside the speed range"
+                                 : "stays stable over the speed range",
+           mr_lo < 0 ? "stable" : "unstable", r->v_lo, r->crit_V[0], r->crit_omega[0],
+           r->crit_change[0]);
+  html_note(f, r->unstable_somewhere ? "bad" : "good", msg);
+}
+
+static void damping_needed(rep_ctx *r) {
+  FILE *f = r->body;
+  char range[96], solve[96], lo[40], hi[40], kl[40];
+  const double klo = fmin(-200.0, 4.0 * r->k);
+  snprintf(range, sizeof range, "%s=%s:%s", sec_pname(r, r->iV), sec_num(lo, sizeof lo, r->v_lo),
+           sec_num(hi, sizeof hi, r->v_hi));
+  snprintf(solve, sizeof solve, "%s=%s:50", sec_pname(r, r->ik), sec_num(kl, sizeof kl, klo));
+  shm_critical_result *d =
+      rep_critical(r, "damping_needed",
+                   "the damping k that keeps the gear stable over the speed range", 0, NULL,
+                   NULL, range, solve);
+  r->res->damping = d;
+  fputs("<h3>Damping needed up to the highest speed</h3>\n", f);
+  if (!d) {
+    rep_failed(r, "damping_needed");
+    return;
+  }
+  if (d->n_intervals == 0) {
+    html_textf(f, "No damping k in [%g, 50] N m s/rad keeps the gear stable at every speed up "
+                  "to %g m/s.",
+               klo, r->v_hi);
+    return;
+  }
+  fprintf(f, "<p>The values of k searched in [%g, 50] %s for which the gear is stable at every "
+             "speed from %g to %g m/s (the ends where a boundary touches, with the speed at "
+             "which that damping is critical):</p>\n<table>\n<tr><th>end</th><th>k [%s]</th>"
+             "<th>limited by</th></tr>\n",
+          klo, sec_punit(r, r->ik), r->v_lo, r->v_hi, sec_punit(r, r->ik));
+  r->damping_ok = 0;
+  const size_t q = d->param, p = d->require_param;
+  for (size_t i = 0; i < d->n_intervals; i++)
+    for (int end = 0; end < 2; end++) {
+      const shm_stable_end *e = end ? &d->interval[i].hi : &d->interval[i].lo;
+      const double k = shm_param_to_display(r->m, q, e->q);
+      fputs("<tr><td>", f);
+      html_text(f, end ? "max" : "min");
+      fputs("</td><td class=\"n\">", f);
+      html_textf(f, "%.6g", k);
+      fputs("</td><td>", f);
+      if (e->critical)
+        html_textf(f, "critical at V = %.5g m/s", shm_param_to_display(r->m, p, e->p));
+      else
+        html_text(f, "the end of the search range");
+      fputs("</td></tr>\n", f);
+      if (end && (!r->damping_ok || k > r->damping_k_max)) {
+        r->damping_ok = 1;
+        r->damping_k_max = k;
+      }
+    }
+  fputs("</table>\n", f);
+  if (r->damping_ok)
+    fprintf(f, "<p>So a damping of k &le; %.5g %s keeps the gear stable up to %g m/s "
+               "(the gear has k = %g).</p>\n",
+            r->damping_k_max, sec_punit(r, r->ik), r->v_hi, r->k);
+  rep_data(r, "damping_needed", NULL);
+}
+
+void sec_linear(rep_ctx *r) {
+  rep_section(r, "linear", "2. Linear stability: eigenvalues against speed (Fig. 3)");
+  FILE *f = r->body;
+  if (!r->has_V) {
+    html_note(f, "note", "This model has no speed parameter V: the speed sweeps do not apply.");
+    return;
+  }
+  rep_progress(r, "section: linear stability");
+  fputs("<p>The model linearised at its equilibrium; eigenvalues of the Jacobian (LAPACK "
+        "<code>dgeev</code>) over the speed range, the gear's other parameters fixed. A "
+        "positive real part means the straight run is unstable: shimmy starts from any small "
+        "disturbance.</p>\n",
+        f);
+  char sweep[96], sweep2[96], range[96], lo[40], hi[40];
+  sec_num(lo, sizeof lo, r->v_lo);
+  sec_num(hi, sizeof hi, r->v_hi);
+  snprintf(sweep, sizeof sweep, "%s=%s:%s:%d", sec_pname(r, r->iV), lo, hi,
+           sec_npoints(r->v_lo, r->v_hi, 0.5, 401));
+  const char *s1[] = {sweep};
+  shm_eig_sweep_result *e = rep_eig(r, "eig_vs_V", "eigenvalues against V", 0, NULL, 1, s1, 1);
+  r->res->eig_V = e;
+  r->unstable_somewhere = 0;
+  if (e) {
+    for (size_t i = 0; i < e->n_points; i++)
+      if (e->stable[i] == 0)
+        r->unstable_somewhere = 1;
+    char cap[256];
+    snprintf(cap, sizeof cap,
+             "Fig. 3a. Real and imaginary parts of the eigenvalues against V at the gear's "
+             "parameters%s%.6g %s%s.",
+             r->has_k ? " (k = " : "", r->has_k ? r->k : 0.0, r->has_k ? sec_punit(r, r->ik) : "",
+             r->has_k ? ")" : "");
+    rep_figure(r, "eig_vs_V", cap);
+  } else {
+    rep_failed(r, "eig_vs_V");
+  }
+
+  /* Critical speeds. */
+  snprintf(range, sizeof range, "%s=%s:%s", sec_pname(r, r->iV), lo, hi);
+  shm_critical_result *c = rep_critical(r, "critical_speeds",
+                                        "critical speeds (crossings of the imaginary axis)", 0,
+                                        NULL, range, NULL, NULL);
+  r->res->crit = c;
+  fputs("<h3>Critical speeds</h3>\n", f);
+  r->n_crit = 0;
+  if (c) {
+    for (size_t i = 0; i < c->n_crossings && r->n_crit < 16; i++) {
+      r->crit_V[r->n_crit] = shm_param_to_display(r->m, c->param, c->crossing[i].value);
+      r->crit_omega[r->n_crit] = c->crossing[i].omega;
+      snprintf(r->crit_change[r->n_crit], sizeof r->crit_change[0], "%s",
+               shm_crossing_change(&c->crossing[i]));
+      r->n_crit++;
+    }
+    describe_crossings(r);
+    rep_data(r, "critical_speeds", "(bordered Newton on det(J) and the Hurwitz determinant, "
+                                   "from a scan of the range)");
+  } else {
+    rep_failed(r, "critical_speeds");
+  }
+  r->unstable_at_V = sec_max_re_at(r, r->iV, sec_pval(r, r->iV)) > 0;
+
+  if (r->has_e) {
+    snprintf(sweep, sizeof sweep, "%s=%s:%s:%d", sec_pname(r, r->iV), lo, hi,
+             sec_npoints(r->v_lo, r->v_hi, 1.0, 121));
+    snprintf(sweep2, sizeof sweep2, "%s=-0.5:0.5:101", sec_pname(r, r->ie));
+    const char *s2[] = {sweep, sweep2};
+    r->res->eig_Ve =
+        rep_eig(r, "eig_V_e", "unstable region in the V-e plane", 0, NULL, 2, s2, 1);
+    if (r->res->eig_Ve)
+      rep_figure(r, "eig_V_e",
+                 "Fig. 3b. Largest real part of the eigenvalues over the (V, e) plane, the "
+                 "unstable region (max Re \u03bb > 0) inside its zero contour.");
+    else
+      rep_failed(r, "eig_V_e");
+  }
+  if (r->has_k)
+    damping_needed(r);
+}
+
+/* ---- stability boundaries ------------------------------------------------ */
+
+static shm_boundary_study_result *boundary_run(rep_ctx *r, const char *stem, const char *y,
+                                               const char *family, const char *cap) {
+  char x[96], lo[40], hi[40];
+  snprintf(x, sizeof x, "%s=%s:%s", sec_pname(r, r->iV), sec_num(lo, sizeof lo, r->v_lo),
+           sec_num(hi, sizeof hi, r->v_hi));
+  shm_boundary_study_result *b = rep_boundary(r, stem, cap, x, y, family, 0, 1);
+  if (b)
+    rep_figure(r, stem, cap);
+  else
+    rep_failed(r, stem);
+  return b;
+}
+
+void sec_boundaries(rep_ctx *r) {
+  rep_section(r, "boundaries", "3. Stability boundaries in parameter planes (Figs. 4\u20136)");
+  FILE *f = r->body;
+  if (!r->has_V || !r->has_k) {
+    html_note(f, "note", "This model lacks V or k: the (V, e) and (V, k) planes do not apply.");
+    return;
+  }
+  rep_progress(r, "section: stability boundaries");
+  fputs("<p>The parameter-space method: the curves on which the linearised gear has an "
+        "eigenvalue \u03bb = i\u03c9 (a pair crosses the imaginary axis: solid) or \u03bb = 0 "
+        "(dashed), followed by pseudo-arclength continuation from a scan of the plane. Short "
+        "ticks point to the unstable side. One curve set per value of a third parameter (the "
+        "family), around the gear's own value.</p>\n",
+        f);
+  char y[96], fam[160], kl[40];
+  if (r->has_e && r->has_c) {
+    const double c = sec_pval(r, r->ic);
+    snprintf(y, sizeof y, "%s=-0.5:0.5", sec_pname(r, r->ie));
+    snprintf(fam, sizeof fam, "%s=%.10g,%.10g,%.10g", sec_pname(r, r->ic), 0.5 * c, c, 1.5 * c);
+    r->res->bnd_Ve_c = boundary_run(r, "boundary_V_e_c", y, fam,
+                                    "Fig. 4. Stability boundaries in the (V, e) plane, family c "
+                                    "(torsional stiffness).");
+  }
+  const double klo = fmin(-60.0, 1.5 * r->k);
+  snprintf(y, sizeof y, "%s=%s:10", sec_pname(r, r->ik), sec_num(kl, sizeof kl, klo));
+  if (r->has_sigma) {
+    const double s = sec_pval(r, r->isigma);
+    snprintf(fam, sizeof fam, "%s=%.10g,%.10g,%.10g,%.10g,%.10g", sec_pname(r, r->isigma), s / 6,
+             s / 3, 2 * s / 3, s, 4 * s / 3);
+    r->res->bnd_Vk_sigma =
+        boundary_run(r, "boundary_V_k_sigma", y, fam,
+                     "Fig. 5. Stability boundaries in the (V, k) plane, family \u03c3 (relaxation "
+                     "length): stable below each curve.");
+  }
+  if (r->has_Fz) {
+    const double fz = sec_pval(r, r->iFz);
+    snprintf(fam, sizeof fam, "%s=%.10g,%.10g,%.10g,%.10g", sec_pname(r, r->iFz), 0.5 * fz, fz,
+             1.5 * fz, 2 * fz);
+    r->res->bnd_Vk_Fz =
+        boundary_run(r, "boundary_V_k_Fz", y, fam,
+                     "Fig. 6. Stability boundaries in the (V, k) plane, family Fz (vertical "
+                     "force; kappa follows Fz).");
+  }
+}
