@@ -66,6 +66,7 @@ void sec_describing(rep_ctx *r) {
                "basin.",
                n);
     sec_no_instability_note(r, what);
+    rep_data(r, "df_exact", NULL);
     return;
   }
   snprintf(sweep, sizeof sweep, "%s=%s:%s:%d", sec_pname(r, r->iV), lo, hi,

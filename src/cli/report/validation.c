@@ -537,6 +537,7 @@ size_t sec_validation(rep_ctx *r, size_t *n_rows) {
   rep_section(r, "validation", "9. Validation");
   rep_progress(r, "section: validation");
   FILE *f = r->body;
+  const size_t first_run = r->n_runs; /* the validation's own runs follow */
   vtable *v = calloc(1, sizeof *v);
   *n_rows = 0;
   if (!v)
@@ -564,6 +565,19 @@ size_t sec_validation(rep_ctx *r, size_t *n_rows) {
   else
     html_note(f, "note", "No method comparison applies: there is no critical speed or limit "
                          "cycle in the range to compare.");
+  if (r->n_runs > first_run) {
+    fputs("<p>The validation's own runs, each reproduced by its command:</p>\n<ul>\n", f);
+    for (size_t i = first_run; i < r->n_runs; i++) {
+      fputs("<li><a href=\"", f);
+      html_text(f, r->run[i].stem);
+      fputs(".csv\">", f);
+      html_text(f, r->run[i].stem);
+      fputs(".csv</a>: <code>", f);
+      html_text(f, r->run[i].cmdline);
+      fputs("</code></li>\n", f);
+    }
+    fputs("</ul>\n", f);
+  }
   size_t bad = 0, na = 0;
   for (size_t i = 0; i < v->n; i++) {
     bad += v->row[i].agree == 0;
