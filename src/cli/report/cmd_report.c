@@ -68,11 +68,13 @@ static void find_params(rep_ctx *r) {
   const long ik = r->ik;
   r->k = ik >= 0 ? shm_param_to_display(m, (size_t)ik, r->ps->value[ik]) : NAN;
   /* The damping family of Figs. 10-11 and 15-16: 0, k, 2k, 3k, 4k (the
-   * paper's 0, -10 ... -40 for the nominal k = -10). */
-  const double step = r->has_k && r->k < 0 ? r->k : -10.0;
+   * paper's 0, -10 ... -40 for the nominal k = -10); only with a damping. */
+  if (!r->has_k)
+    return;
+  const double step = r->k < 0 ? r->k : -10.0;
   r->n_k_family = 5;
   size_t len = (size_t)snprintf(r->k_family_spec, sizeof r->k_family_spec, "%s=",
-                                ik >= 0 ? m->params[ik].name : "k");
+                                m->params[ik].name);
   for (size_t i = 0; i < 5; i++) {
     r->k_family[i] = (double)i * step;
     len += (size_t)snprintf(r->k_family_spec + len, sizeof r->k_family_spec - len, "%s%.10g",
