@@ -169,7 +169,7 @@ static void test_paper_claims(const shm_model *m) {
   if (!pc)
     return;
   CHECK(pc->reference != NULL && pc->n_claims > 0);
-  shm_params *d = shm_params_create(m);
+  shm_params *d = shm_params_create(m, NULL);
   CHECK_STATUS(shm_params_finish(d, NULL), SHM_OK);
   size_t n_ref = 0;
   for (size_t i = 0; i < pc->n_claims; i++) {

@@ -103,9 +103,9 @@ const char *rep_path(const rep_ctx *r, const char *stem, const char *ext, char *
 shm_status rep_params_with(const rep_ctx *r, size_t n_sets, const char *const *sets,
                            shm_params **out, shm_error *err) {
   *out = NULL;
-  shm_params *ps = shm_params_create(r->m);
+  shm_params *ps = shm_params_create(r->m, err);
   if (!ps)
-    return shm_error_set(err, SHM_ENOMEM, "out of memory");
+    return err ? err->status : SHM_ENOMEM;
   shm_status st = SHM_OK;
   if (r->common->params_file)
     st = shm_params_load_ini(ps, r->common->params_file, err);
