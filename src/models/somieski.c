@@ -558,12 +558,12 @@ static const shm_role_binding somieski_roles[] = {
     {SHM_ROLE_VERTICAL_LOAD, "Fz", 1},
     {SHM_ROLE_TREAD_DAMPING, "kappa", -1},
     {SHM_ROLE_FRICTION_MOMENT, "Md", 1},
-    {SHM_ROLE_SATURATION_SLIP, "delta", 1},
     {SHM_ROLE_TORSION_ANGLE, "psi", 1},
     {SHM_ROLE_TORSION_RATE, "psi_dot", 1},
     {SHM_ROLE_TYRE_DEFLECTION, "y1", 1},
     {SHM_ROLE_SLIP_ANGLE, "alpha", 1},
     {SHM_ROLE_SIDE_FORCE, "Fy", 1},
+    {SHM_ROLE_SATURATION_SLIP, "delta", 1},
 };
 
 const shm_model shm_model_somieski = {

@@ -78,7 +78,7 @@ void rep_cmd_start(const rep_ctx *r, rep_cmdline *c, const char *command) {
   c->text[0] = '\0';
   rep_cmd_word(c, "shimmy");
   rep_cmd_word(c, command);
-  rep_cmd_opt(c, "--model", r->m->name);
+  rep_cmd_opt(c, "--model", r->common->model_name);
   if (r->common->params_file)
     rep_cmd_opt(c, "--params", r->common->params_file);
   for (size_t i = 0; i < r->common->n_sets; i++)

@@ -58,12 +58,12 @@ static const shm_role_binding lnd_roles[] = {
     {SHM_ROLE_RELAXATION_LENGTH, "sigma", 1},
     {SHM_ROLE_TREAD_DAMPING, "kappa", -1},
     {SHM_ROLE_INITIAL_TORSION, "psi0", 1},
-    {SHM_ROLE_SATURATION_SLIP, "delta", 1},
     {SHM_ROLE_TORSION_ANGLE, "psi", 1},
     {SHM_ROLE_TORSION_RATE, "psi_dot", 1},
     {SHM_ROLE_TYRE_DEFLECTION, "y1_L", 1},
     {SHM_ROLE_SLIP_ANGLE, "alpha", 1},
     {SHM_ROLE_SIDE_FORCE, "Fy_L", 1},
+    {SHM_ROLE_SATURATION_SLIP, "delta", 1},
 };
 
 /* The report's landing run (Somieski 1997, Fig. 17): yaw, the left tyre's
