@@ -563,6 +563,7 @@ static const shm_role_binding somieski_roles[] = {
     {SHM_ROLE_TYRE_DEFLECTION, "y1", 1},
     {SHM_ROLE_SLIP_ANGLE, "alpha", 1},
     {SHM_ROLE_SIDE_FORCE, "Fy", 1},
+    {SHM_ROLE_SATURATION_SLIP, "delta", 1},
 };
 
 const shm_model shm_model_somieski = {
