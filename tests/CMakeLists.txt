@@ -72,3 +72,8 @@ if(SHIMMY_PYTHON)
       "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SHIMMY_CLI=$<TARGET_FILE:shimmy>;PYTHONDONTWRITEBYTECODE=1")
   endforeach()
 endif()
+
+# No analysis, study, command or report section branches on a model's name
+# or looks a variable up by a literal name (roles instead, model.h).
+add_test(NAME lint_model_names COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/test_model_names.sh
+  ${PROJECT_SOURCE_DIR})
