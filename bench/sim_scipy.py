@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
 """The simulation benchmark of docs/benchmarks.md, in scipy.
 
-Somieski 1997 nose gear (MODEL.md section 1) at the Table 1 defaults,
+Somieski 1997 nose gear (docs/model.md section 1) at the Table 1 defaults,
 V = 50 m/s, k = -10 N m s/rad, kappa = -0.15 a^2 cFa Fz = -270 N m^2/rad,
 x0 = (psi, psi_dot, y1) = (0.01 rad, 0, 0), t in [0, 4] s, output every
 1e-3 s via t_eval (4001 samples), solve_ivp with DOP853, rtol = 1e-8,
 atol = 1e-10 (the C benchmark's tolerances). The tyre laws exactly as
-MODEL.md: Fy = cFa Fz sat_delta(alpha), Mz = cMa Fz (alpha_g/pi)
+docs/model.md: Fy = cFa Fz sat_delta(alpha), Mz = cMa Fz (alpha_g/pi)
 sin(pi alpha/alpha_g) for |alpha| <= alpha_g, else 0; alpha = atan(y1/sigma).
 Prints the final state and the largest |x_i| over the samples, as bench_sim
 does.

@@ -1,5 +1,5 @@
 /* test_boundary.c: stability boundaries (parameter-space method) against the
- * closed forms of MODEL.md s. 3, against sign changes of max Re lambda on an
+ * closed forms of docs/model.md s. 3, against sign changes of max Re lambda on an
  * eigenvalue grid, on a test model with closed curves and several branches,
  * the paper's statements, and the critical values. */
 #include <math.h>
@@ -407,7 +407,7 @@ static void test_closed_curves(void) {
   shm_params_destroy(ps);
 }
 
-/* ---- the paper's statements (MODEL.md s. 3) ----------------------------- */
+/* ---- the paper's statements (docs/model.md s. 3) ----------------------------- */
 
 /* k_crit at V: the crossing of k in [-200, 600] (stable below). */
 static double k_crit(const shm_params *ps, double V, size_t fam, double fv) {

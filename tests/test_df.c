@@ -1,5 +1,5 @@
 /* test_df.c: describing functions, polynomial fits and the harmonic balance
- * (MODEL.md s. 4), each against an independent route:
+ * (docs/model.md s. 4), each against an independent route:
  *  - every closed form against the numerical Fourier projection;
  *  - hand values from tests/ref/df_reference.py (python3 + scipy: QUADPACK
  *    over the full period with the kinks as break points, numpy roots of the
@@ -372,7 +372,7 @@ static void test_hb_routes(void) {
   shm_params_destroy(ps);
 }
 
-/* The paper's statements (MODEL.md s. 4). */
+/* The paper's statements (docs/model.md s. 4). */
 static void test_paper_statements(void) {
   shm_params *ps = shm_params_create(M, NULL);
   shm_params_finish(ps, NULL);

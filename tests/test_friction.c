@@ -1,5 +1,5 @@
 /* test_friction.c: dry (Coulomb) friction in the torsional bearing of the
- * somieski gear (MODEL.md s. 6, docs/friction.md).
+ * somieski gear (docs/model.md s. 6, docs/friction.md).
  *
  * Independent references:
  *  - the 1-DOF oscillator with Coulomb friction (Fz = 0 decouples the tyre,
@@ -10,9 +10,9 @@
  *  - sticking of the full gear: in stick psi' = psi'' = 0 and
  *    y1' = V psi - (V/sigma) y1, so y1 = sigma psi0 (1 - exp(-V t/sigma)) in
  *    closed form, and the gear slips when c psi0 + Mz - e Fy (tyre laws of
- *    MODEL.md s. 1 written out here) reaches -Md;
+ *    docs/model.md s. 1 written out here) reaches -Md;
  *  - the inner (unstable) describing-function cycle against the Hurwitz
- *    condition of MODEL.md s. 2: the relay adds -4 Md/(pi A) to the damping
+ *    condition of docs/model.md s. 2: the relay adds -4 Md/(pi A) to the damping
  *    k per unit psi_dot, so at the cycle k - 4 Md/(pi A) = k*, the damping at
  *    which the frictionless linearisation has its Hopf pair (a2 a1 = a0,
  *    solved here as a quadratic in c2), and psi_amp = A/omega*, omega*^2 = a1;
@@ -263,7 +263,7 @@ static void test_monodromy(void) {
 
 /* ---- 5. the two cycles by every method ----------------------------------- */
 /* k* where the frictionless linearisation at V has its Hopf pair: the
- * Hurwitz condition a2 a1 = a0 of MODEL.md s. 2 as a quadratic in c2. */
+ * Hurwitz condition a2 a1 = a0 of docs/model.md s. 2 as a quadratic in c2. */
 static void hopf_damping(const double *p, double *k_star, double *omega_star) {
   const double V = p[SHM_SOM_V], Iz = p[SHM_SOM_IZ], sg = p[SHM_SOM_SIGMA];
   const double c1 = p[SHM_SOM_C] / Iz;

@@ -1,6 +1,6 @@
-/* test_gear5d.c: the 5-state torsion/lateral-bending gear (MODEL.md s. 7)
+/* test_gear5d.c: the 5-state torsion/lateral-bending gear (docs/model.md s. 7)
  * against values computed independently: a pure-Python transcription of the
- * equations of MODEL.md s. 7 (recorded below), central differences for the
+ * equations of docs/model.md s. 7 (recorded below), central differences for the
  * Jacobian, and the reduction to the somieski model at zero rake angle with
  * the lateral bending frozen. */
 #include <math.h>
@@ -18,7 +18,7 @@ static shm_params *make_params(void) {
   return ps;
 }
 
-/* The hand values (python3, /tmp/g5/hand.py: MODEL.md s. 7 transcribed
+/* The hand values (python3, /tmp/g5/hand.py: docs/model.md s. 7 transcribed
  * term by term): e_eff, f(x) and (alpha, Fy, Mz) at two states, inside and
  * beyond alpha_g. */
 static void test_rhs(const shm_model *m, const double *p) {

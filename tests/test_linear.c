@@ -1,6 +1,6 @@
 /* test_linear.c: eigenvalues (LAPACK) and the dense solvers of src/linear
  * against closed forms and hand-worked solutions, and the paper's statements
- * on linear stability checked by computation (MODEL.md s. 2). */
+ * on linear stability checked by computation (docs/model.md s. 2). */
 #include <complex.h>
 #include <math.h>
 #include <stdlib.h>
@@ -144,7 +144,7 @@ static void test_paper_statements(void) {
   shm_params_finish(ps, NULL);
 
   /* k = -10 (Table 1): stable at low speed, unstable from a speed between 16
-   * and 25 m/s (Fig. 3; MODEL.md s. 2). */
+   * and 25 m/s (Fig. 3; docs/model.md s. 2). */
   shm_params_set(ps, "k", -10, "test", NULL);
   shm_params_finish(ps, NULL);
   CHECK(max_re(ps, 5, 0.1) < 0);

@@ -1,6 +1,6 @@
 /* test_model.c: the Somieski model's right-hand side, Jacobian, outputs,
  * switching surfaces and closed forms, against values computed by hand (an
- * independent Python transcription of MODEL.md eqs. 1-9, recorded below). */
+ * independent Python transcription of docs/model.md eqs. 1-9, recorded below). */
 #include <math.h>
 
 #include "check.h"

@@ -114,7 +114,7 @@ static void test_somieski(void) {
   CHECK_CLOSE(a.psi_amp, b.psi_amp, 1e-6, 0);
   CHECK_CLOSE(a.alpha_amp, b.alpha_amp, 1e-6, 0);
   CHECK_CLOSE(a.omega, b.omega, 1e-7, 0);
-  /* The cycle saturates the side force and passes alpha_g (MODEL.md s. 4:
+  /* The cycle saturates the side force and passes alpha_g (docs/model.md s. 4:
    * alpha up to about 0.2 rad), at a frequency near the linear one (~318-330). */
   CHECK(a.alpha_amp > 10 * M_PI / 180 && a.alpha_amp < 0.22);
   CHECK(a.omega > 300 && a.omega < 340);

@@ -2,7 +2,7 @@
  *   (a) against the CSV `shimmy boundary` writes for the same arguments, bit
  *       for bit (numerical and closed form);
  *   (b) against independent values: the numerical trace against the closed
- *       forms of MODEL.md s. 3 in the (V, k) and (V, e) planes (the paper's
+ *       forms of docs/model.md s. 3 in the (V, k) and (V, e) planes (the paper's
  *       point: the parameter-space method agrees with the Hurwitz criterion
  *       of the cubic), the closed forms against the Hurwitz margin of the
  *       cubic written out here, and on gear5d every boundary point against
@@ -23,7 +23,7 @@
 static const char *shimmy;
 
 /* The cubic lambda^3 + a2 lambda^2 + a1 lambda + a0 of the somieski model
- * (MODEL.md eqs. 12-13), written here independently of the library. */
+ * (docs/model.md eqs. 12-13), written here independently of the library. */
 static void cubic(const double *p, double *a2, double *a1, double *a0) {
   const double V = p[SHM_SOM_V], Iz = p[SHM_SOM_IZ], s = p[SHM_SOM_SIGMA];
   const double c1 = p[SHM_SOM_C] / Iz, c2 = p[SHM_SOM_K] / Iz + p[SHM_SOM_KAPPA] / (Iz * V);

@@ -1,11 +1,11 @@
 !----------------------------------------------------------------------
-! somieski.f90: the Somieski 1997 nose-gear model (MODEL.md s. 1) for
+! somieski.f90: the Somieski 1997 nose-gear model (docs/model.md s. 1) for
 ! AUTO-07p, to benchmark `shimmy continue` (bench/continue.sh).
 !
 ! U = (psi, psi_dot, y1); PAR(1) = V [m/s], PAR(2) = k [N m s/rad],
 ! PAR(11) = period (AUTO's). The other parameters are the nominal ones of
 ! Table 1 (kappa = -0.15 a^2 cFa Fz = -270). The tyre laws exactly as in
-! MODEL.md: alpha = atan(y1/sigma); Fy = cFa Fz sat_delta(alpha), a linear
+! docs/model.md: alpha = atan(y1/sigma); Fy = cFa Fz sat_delta(alpha), a linear
 ! saturation at delta = 5 deg; Mz = cMa Fz (ag/pi) sin(pi alpha/ag) for
 ! |alpha| <= ag = 10 deg, else 0. The right-hand side is continuous with
 ! kinks at |alpha| = delta and |alpha| = ag: AUTO's orthogonal collocation

@@ -1,4 +1,4 @@
-/* df.h: describing functions and harmonic balance (MODEL.md s. 4).
+/* df.h: describing functions and harmonic balance (docs/model.md s. 4).
  *
  * Describing functions. For an odd static nonlinearity f and the input
  * u = A sin(theta), the describing function is the gain of the first

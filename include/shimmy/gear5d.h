@@ -1,5 +1,5 @@
 /* gear5d.h: the 5-state nose gear with torsion and lateral bending of
- * Thota, Krauskopf & Lowenberg 2009 (MODEL.md s. 7; src/models/gear5d.c,
+ * Thota, Krauskopf & Lowenberg 2009 (docs/model.md s. 7; src/models/gear5d.c,
  * docs/gear5d.md). Indices for programs and tests that address its
  * parameters and states directly. */
 #ifndef SHIMMY_GEAR5D_H
@@ -44,7 +44,7 @@ enum {
 enum { SHM_G5_PSI, SHM_G5_PSI_DOT, SHM_G5_DELTA, SHM_G5_DELTA_DOT, SHM_G5_LAMBDA, SHM_G5_NSTATES };
 
 /* e_eff = e cos(phi) + (R + e sin(phi)) tan(phi) [m], the effective caster
- * length with the rake angle phi (MODEL.md s. 7). */
+ * length with the rake angle phi (docs/model.md s. 7). */
 double shm_gear5d_e_eff(const double *p);
 
 /* The tyre laws per unit Fz at slip angle alpha [rad], |alpha| < pi/2:

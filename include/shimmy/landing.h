@@ -1,7 +1,7 @@
 /* landing.h: the whole nose gear in a landing (the multibody model of
- * Somieski 1997, Fig. 17; MODEL.md s. 7; docs/landing.md).
+ * Somieski 1997, Fig. 17; docs/model.md s. 7; docs/landing.md).
  *
- * Somieski's torsion/stretched-string model (MODEL.md s. 1) embedded in the
+ * Somieski's torsion/stretched-string model (docs/model.md s. 1) embedded in the
  * vertical, fore-aft and lateral dynamics of the gear: a sprung mass (the
  * aircraft's share on the nose gear) on an oleo-pneumatic shock absorber, an
  * unsprung mass on two tyres with vertical elasticity and lift-off, dual

@@ -1,4 +1,4 @@
-/* somieski.h: closed forms of the simple nose-gear model (MODEL.md sections
+/* somieski.h: closed forms of the simple nose-gear model (docs/model.md sections
  * 1-3), used as independent checks of the general numerical routes. */
 #ifndef SHIMMY_SOMIESKI_H
 #define SHIMMY_SOMIESKI_H
@@ -39,7 +39,7 @@ enum {
 /* State indices. */
 enum { SHM_SOM_PSI, SHM_SOM_PSI_DOT, SHM_SOM_Y1, SHM_SOM_NSTATES };
 
-/* Dry friction (MODEL.md s. 6): the moment M5 = -Md sign(psi_dot) of the
+/* Dry friction (docs/model.md s. 6): the moment M5 = -Md sign(psi_dot) of the
  * torsional bearing, Md >= 0. The model is hybrid, with the discrete modes
  * below (shm_model.mode_at):
  *   FREE   the reference mode (model.h): M5 = -Md sign(psi_dot) of the state
@@ -73,7 +73,7 @@ void shm_somieski_charpoly(const double *p, double a[3]);
 double shm_somieski_side_force(const double *p, double alpha);
 double shm_somieski_aligning_moment(const double *p, double alpha);
 
-/* ---- Describing functions of this model (MODEL.md s. 4; src/models/somieski_df.c).
+/* ---- Describing functions of this model (docs/model.md s. 4; src/models/somieski_df.c).
  * Somieski-specific closed forms, an independent route for the general
  * harmonic balance of df.h. The model's nonlinearities (shm_model.nonlin)
  * are [0] Mz/Fz (N1, sine arch) and [1] Fy/Fz (N2, saturation), both of
@@ -107,11 +107,11 @@ double shm_somieski_omega39(const double *p);
  * k' = k + kappa/V. Returns A [rad], or NAN where A^2 < 0 (no cycle). */
 double shm_somieski_alpha40(const double *p, double q);
 
-/* ---- Closed-form stability boundaries (MODEL.md s. 3; src/models/somieski_boundary.c).
+/* ---- Closed-form stability boundaries (docs/model.md s. 3; src/models/somieski_boundary.c).
  * With lambda^3 + a2 lambda^2 + a1 lambda + a0 (shm_somieski_charpoly) the
  * complex-root boundary is a2 a1 = a0 with omega^2 = a1 > 0, the real-root
  * boundary a0 = 0. Multiplied by sigma^2 Iz^2 V these are the quadratics of
- * MODEL.md s. 3, verified symbolically: they are exact as printed. A root
+ * docs/model.md s. 3, verified symbolically: they are exact as printed. A root
  * with a1 <= 0 satisfies a2 a1 = a0 but is no lambda = i omega point (the
  * roots are -a2 and +-sqrt(-a1): a real pair, one unstable); the large
  * positive root of the k quadratic is of this kind. */

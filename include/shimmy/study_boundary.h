@@ -15,7 +15,7 @@
  *    their number of unstable eigenvalues, and the places where a curve
  *    could not be followed;
  *  - closed form (models whose extension table gives one in this plane,
- *    model_ext.h, e.g. somieski's (V, k) and (V, e) planes of MODEL.md s. 3):
+ *    model_ext.h, e.g. somieski's (V, k) and (V, e) planes of docs/model.md s. 3):
  *    the boundary's y values at `closed_points` evenly spaced x values,
  *    including the closed form's roots that are no boundary points (flagged
  *    valid = 0). It is the independent check of the numerical method.

@@ -177,7 +177,7 @@ static int plot_closed(const char *path, const shm_model *m, const shm_boundary_
   }
   if (rc == CLI_OK)
     rc = cli_plot_curves(path, m, r->x, r->y, box, nf, cv,
-                         "Stability boundaries, closed forms (MODEL.md s. 3)");
+                         "Stability boundaries, closed forms (docs/model.md s. 3)");
   free(cv);
   free(xs);
   free(ys);
@@ -229,7 +229,7 @@ static const cli_option boundary_options[] = {
     {"kind", 1, "K", "complex, real or both (default both)", 0},
     {"scan", 1, "N", "seeding grid of N x N nodes (default 41)", 0},
     {"step", 1, "H", "largest continuation step, box-scaled (default 0.005)", 0},
-    {"closed-form", 0, NULL, "somieski only: the closed-form curves of MODEL.md s. 3 instead", 0},
+    {"closed-form", 0, NULL, "somieski only: the closed-form curves of docs/model.md s. 3 instead", 0},
     {"points", 1, "N", "--closed-form: speeds sampled (default 401)", 0},
     {NULL, 0, NULL, NULL, 0}};
 
@@ -252,7 +252,7 @@ const cli_command cli_cmd_boundary = {
         "an excluded bound (V=0, V must be > 0) is moved inside by 1e-3 of the range, with a\n"
         "note. Derived parameters follow the family (kappa follows Fz unless --set).\n"
         "--closed-form (somieski, (V, k) or (V, e) plane): both roots of the quadratics of\n"
-        "MODEL.md s. 3 at --points speeds, columns valid (a1 > 0), in_box, note; the large\n"
+        "docs/model.md s. 3 at --points speeds, columns valid (a1 > 0), in_box, note; the large\n"
         "positive k root is labelled spurious (there a1 < 0: no lambda = i omega).\n"
         "--plot draws the curves of every family, real-root curves dashed, with short ticks\n"
         "toward the unstable side (and region labels for a single family). Examples:\n"

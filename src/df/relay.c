@@ -1,6 +1,6 @@
 /* relay.c: the ideal relay f(u) = level sign(u), N = 4 level/(pi A); with
  * level = -Md it is Coulomb friction -Md sign(v) on a velocity input v of
- * amplitude A (the dry friction of MODEL.md s. 6). */
+ * amplitude A (the dry friction of docs/model.md s. 6). */
 #include <math.h>
 
 #include "shimmy/df.h"

@@ -1,6 +1,6 @@
 /* sine_arch.c: Somieski's aligning moment, one sine arch cut off at `limit`,
  *   f(u) = slope (limit/pi) sin(pi u/limit) for |u| <= limit, 0 beyond,
- * and its describing function (MODEL.md s. 4). With x = pi A/limit,
+ * and its describing function (docs/model.md s. 4). With x = pi A/limit,
  *   N = (4 slope limit/(pi^2 A)) int_0^{t_g} sin(x sin t) sin t dt,
  *   t_g = pi/2 (A <= limit) or asin(limit/A) (A > limit).
  * Up to the limit the integral is (pi/2) J1(x) (Bessel's integral), so

@@ -1,7 +1,7 @@
 /* gear5d.c: nose gear with torsion and lateral bending, Thota, Krauskopf &
  * Lowenberg, Nonlinear Dynamics 57 (2009) 455-467, as written by the group's
  * public AUTO implementation (the `nlgshimmy` demo of the Dynamical Systems
- * Toolbox, file 5d.f); MODEL.md s. 7, docs/gear5d.md.
+ * Toolbox, file 5d.f); docs/model.md s. 7, docs/gear5d.md.
  *
  * State x = (psi, psi_dot, delta, delta_dot, lambda): torsion (yaw) angle of
  * the lower gear, lateral bending angle of the strut, lateral deflection of

@@ -1,4 +1,4 @@
-/* somieski.c: the nonlinear nose-gear model of Somieski 1997 (MODEL.md s. 1).
+/* somieski.c: the nonlinear nose-gear model of Somieski 1997 (docs/model.md s. 1).
  *
  * State x = (psi, psi_dot, y1):
  *   Iz psi'' = c psi + k psi' + Mz(alpha) - e Fy(alpha) + (kappa/V) psi'
@@ -12,7 +12,7 @@
  * comparison, so that a step never starts on a branch its surface's sign
  * contradicts).
  *
- * Dry friction (MODEL.md s. 6, somieski.h): M5 = -Md sign(psi_dot) adds to
+ * Dry friction (docs/model.md s. 6, somieski.h): M5 = -Md sign(psi_dot) adds to
  * the moments, with sticking handled exactly by the discrete modes slip+,
  * slip- and stick (two more switching functions, 4 and 5). With Md = 0 the
  * mode is always FREE and both functions are the constant 1, so the model

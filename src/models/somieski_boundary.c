@@ -1,11 +1,11 @@
 /* somieski_boundary.c: closed-form stability boundaries of the somieski model
- * (MODEL.md s. 3), an independent route to check the numerical ones, offered
+ * (docs/model.md s. 3), an independent route to check the numerical ones, offered
  * to the analyses through the model's extension table (model_ext.h).
  *
  * lambda^3 + a2 lambda^2 + a1 lambda + a0 has lambda = i omega iff
  * a0 = a2 omega^2 and omega^2 = a1, i.e. a2 a1 - a0 = 0 with a1 > 0.
  * (a2 a1 - a0) sigma^2 Iz^2 V is quadratic in k and in e; the coefficients
- * below are MODEL.md's, checked symbolically (sympy: the difference expands to
+ * below are docs/model.md's, checked symbolically (sympy: the difference expands to
  * 0 for both) and numerically in tests/test_boundary.c. Roots by the stable
  * quadratic formula q = -(b + sign(b) sqrt(D)) / 2, roots q/a and c/q. */
 #include <math.h>

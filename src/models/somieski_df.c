@@ -1,5 +1,5 @@
 /* somieski_df.c: SOMIESKI-SPECIFIC closed forms of the describing-function
- * analysis (MODEL.md s. 4, eqs. 20-40): the single loop of Fig. 12 and the
+ * analysis (docs/model.md s. 4, eqs. 20-40): the single loop of Fig. 12 and the
  * paper's closed forms (39)-(40). They are an independent route against
  * which the general harmonic balance (src/df/harmonic.c) is tested; no
  * general analysis calls them.

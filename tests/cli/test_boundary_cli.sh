@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # CLI: shimmy boundary and shimmy critical against independent Python
-# evaluations of the characteristic polynomial (MODEL.md s. 2-3); bad input.
+# evaluations of the characteristic polynomial (docs/model.md s. 2-3); bad input.
 . "$(dirname "$0")/lib.sh"
 
 # The cubic's coefficients, written here independently of the library.

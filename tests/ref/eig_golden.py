@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """eig_golden.py: the golden of tests/cli/test_golden_cli.sh, computed
-independently of shimmy: the characteristic polynomial of MODEL.md eq. 13
+independently of shimmy: the characteristic polynomial of docs/model.md eq. 13
 from Table 1, its roots by Durand-Kerner iteration in complex arithmetic
 (pure Python), sorted as shimmy sorts (descending real part, positive
 imaginary part first). Writes the CSV of

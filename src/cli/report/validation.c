@@ -284,7 +284,7 @@ static void methods_linear(rep_ctx *r, vtable *v) {
       shm_boundary_study_free(c);
       w = vt_add(v, "methods", n > 0 && worst < 0.01, "boundary_closed_form.csv");
       SETF(w->statement, "Numerical boundary against the closed form (quadratic in k, "
-                         "MODEL.md s. 3)");
+                         "docs/model.md s. 3)");
       SETF(w->paper, "\u2014");
       SETF(w->computed, "%zu speeds, largest |\u0394k| = %.2g N m s/rad", n, worst);
       SETF(w->tol, "< 0.01 N m s/rad");
@@ -477,7 +477,7 @@ static int write_csv(const rep_ctx *r, const vtable *v) {
   shm_csv *csv = shm_csv_open(path, &err);
   if (!csv)
     return cli_report(&err);
-  shm_csv_provenance(csv, "report", r->ps, "validation: the paper's statements (MODEL.md) and "
+  shm_csv_provenance(csv, "report", r->ps, "validation: the paper's statements (docs/model.md) and "
                                            "the agreement between methods");
   const char *head[] = {"group", "statement", "paper", "computed", "tolerance", "agree", "data"};
   shm_csv_header(csv, 7, head);
