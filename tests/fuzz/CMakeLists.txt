@@ -15,5 +15,7 @@ foreach(name ini parse cli)
   endif()
   target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(fuzz_${name} PRIVATE libshimmy OpenMP::OpenMP_C)
+  # The static archive: the shared library is linked with --no-undefined, which
+  # a sanitizer build without its runtime in the .so cannot satisfy.
+  target_link_libraries(fuzz_${name} PRIVATE shimmy_internal OpenMP::OpenMP_C)
 endforeach()
