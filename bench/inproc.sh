@@ -7,8 +7,9 @@
 #   2. Whole studies, this build's CLI against REV's, alternating: the
 #      README's 100 x 100 (V, k) map and the report on the nominal gear.
 # REV (default: the commit before the library-first redesign, ac03a27) is
-# built in a temporary folder as a dynamic, position-independent build with
-# sim_inproc.c added to its bench/.
+# built in a temporary folder; its library is timed in-process by its own
+# bench_sim (the same run, repeated inside one process), beside this build's
+# library in the Python process.
 set -euo pipefail
 BUILD=$(cd "${1:?usage: bench/inproc.sh BUILD [REV]}" && pwd)
 REV=${2:-ac03a27}
@@ -19,17 +20,11 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cmake --build "$BUILD" --target shimmy bench_inproc >/dev/null
 git -C "$TOP" archive "$REV" | tar -x -C "$tmp"
-cp "$HERE/sim_inproc.c" "$tmp/bench/"
-cat >>"$tmp/bench/CMakeLists.txt" <<'CMAKE'
-add_library(bench_inproc MODULE sim_inproc.c)
-target_link_libraries(bench_inproc PRIVATE libshimmy)
-CMAKE
-cmake -S "$tmp" -B "$tmp/build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_POSITION_INDEPENDENT_CODE=ON \
-  -DSHIMMY_STATIC_DEPS=OFF -DSHIMMY_STATIC_EXE=OFF >/dev/null
-cmake --build "$tmp/build" -j "$(nproc)" --target shimmy bench_inproc >/dev/null
-echo "== simulation in one Python process (this build; $REV)"
-/usr/bin/python3 "$HERE/sim_inproc.py" "$BUILD/bench/libbench_inproc.so" \
-  "$tmp/build/bench/libbench_inproc.so"
+cmake -S "$tmp" -B "$tmp/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$tmp/build" -j "$(nproc)" --target shimmy bench_sim >/dev/null
+prev=$("$tmp/build/bench/bench_sim" taylor 200 | awk '/time_per_run_s/ { print $2 }')
+echo "== simulation in one Python process (this build), and $REV's library in its own"
+/usr/bin/python3 "$HERE/sim_inproc.py" "$BUILD/bench/libbench_inproc.so" --previous-seconds "$prev"
 echo
 map=(limit-cycle --sweep V=10:100:100 --sweep k=-60:0:100 --start small --warm --polish
      --settle-tol 1e-3)

@@ -4,10 +4,11 @@
 DOP853 with the same tolerances and samples (sim_scipy.py), imports and
 loading excluded from both timings.
 
-    sim_inproc.py MODULE.so [MODULE_PREVIOUS.so] [--repeat-c N] [--repeat-py N]
+    sim_inproc.py MODULE.so [--previous-seconds S] [--repeat-c N] [--repeat-py N]
 
-Prints the time per run of each and the ratio; with a second module (the
-previous build's), its time and ratio too, measured in the same process.
+Prints the time per run of each and the ratio; with --previous-seconds (a
+previous build's time per run of the same simulation, measured in-process
+by its bench_sim in the same run), its ratio against the same scipy time.
 """
 import argparse
 import ctypes
@@ -53,20 +54,19 @@ def time_scipy(repeat):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("module")
-    ap.add_argument("previous", nargs="?")
+    ap.add_argument("--previous-seconds", type=float)
     ap.add_argument("--repeat-c", type=int, default=200)
     ap.add_argument("--repeat-py", type=int, default=5)
     a = ap.parse_args()
     cur = load(a.module)
-    prev = load(a.previous) if a.previous else None
     t_py, y_py = time_scipy(a.repeat_py)
     t_c, y_c = time_shimmy(cur, a.repeat_c)
     gap = max(abs(y_c[i] - y_py[i]) for i in range(3))
     print("scipy DOP853   %.4f s per run" % t_py)
     print("shimmy taylor  %.3f ms per run   ratio %.0fx   (final states differ by %.2g)"
           % (1e3 * t_c, t_py / t_c, gap))
-    if prev:
-        t_p, _ = time_shimmy(prev, a.repeat_c)
+    if a.previous_seconds:
+        t_p = a.previous_seconds
         print("previous build %.3f ms per run   ratio %.0fx   (this build / previous: %.3f)"
               % (1e3 * t_p, t_py / t_p, t_c / t_p))
     return 0
