@@ -10,6 +10,9 @@
 #include "shimmy/continuation.h"
 #include "shimmy/shimmy.h"
 
+/* The integrator's last failure, for the messages of failed checks. */
+static shm_error ode_err;
+
 /* ---- test-hopf: r' = mu r - r^3, theta' = omega + b r^2, z' = -c z -------- */
 enum { HN_MU, HN_OMEGA, HN_B, HN_C };
 static const shm_var_info hn_states[] = {{"x", "-", ""}, {"y", "-", ""}, {"z", "-", ""}};
@@ -377,11 +380,11 @@ static void settle(const double *p, double t_end, double *psi_amp, double *omega
   o.rtol = 1e-11;
   o.atol = 1e-13;
   shm_ode *ode = shm_ode_create(NULL, &sys, &o, NULL);
-  shm_ode_set_events(ode, 1, psi_events, NULL, NULL);
+  shm_ode_set_events(ode, 1, psi_events, NULL, NULL, &ode_err);
   double x[3] = {0.01, 0, 0}, t_max[2] = {0, 0}, psi_max = 0, psi_min = 0;
-  shm_ode_init(ode, 0, x, t_end);
+  shm_ode_init(ode, 0, x, t_end, &ode_err);
   shm_ode_event ev;
-  while (shm_ode_advance(ode, t_end, x, &ev) == SHM_EEVENT) {
+  while (shm_ode_advance(ode, t_end, x, &ev, &ode_err) == SHM_EEVENT) {
     if (ev.direction < 0) {
       t_max[0] = t_max[1];
       t_max[1] = ev.t;

@@ -18,6 +18,9 @@
 #include "shimmy/shimmy.h"
 #include "shimmy/simulate.h"
 
+/* The integrator's last failure, for the messages of failed checks. */
+static shm_error ode_err;
+
 #define N SHM_LND_NSTATES
 static const shm_model *M = &shm_model_landing;
 
@@ -259,11 +262,11 @@ static void test_lift_off(void) {
   oo.atol = 1e-12;
   shm_ode *ode = shm_ode_create(NULL, &sys, &oo, NULL);
   const int dir[1] = {-1};
-  CHECK_STATUS(shm_ode_set_events(ode, 1, lift_g, dir, NULL), SHM_OK);
-  CHECK_STATUS(shm_ode_init(ode, 0.0, x, 1.0), SHM_OK);
+  CHECK_STATUS(shm_ode_set_events(ode, 1, lift_g, dir, NULL, &ode_err), SHM_OK);
+  CHECK_STATUS(shm_ode_init(ode, 0.0, x, 1.0, &ode_err), SHM_OK);
   shm_ode_event ev;
   /* Skip the touchdown instant itself (delta = 0 rising). */
-  const shm_status st = shm_ode_advance(ode, 0.5, x, &ev);
+  const shm_status st = shm_ode_advance(ode, 0.5, x, &ev, &ode_err);
   CHECK_STATUS(st, SHM_EEVENT);
   CHECK_CLOSE(ev.t, t_off, 1e-6, 0);
   double y[SHM_LND_NOUTPUTS];
@@ -274,7 +277,7 @@ static void test_lift_off(void) {
   shm_ode_get_stats(ode, &stats);
   CHECK(stats.switches >= 2);
   /* In the air the tyres carry nothing. */
-  CHECK_STATUS(shm_ode_advance(ode, t_off + 0.01, x, &ev), SHM_OK);
+  CHECK_STATUS(shm_ode_advance(ode, t_off + 0.01, x, &ev, &ode_err), SHM_OK);
   M->output(t_off + 0.01, x, ps->value, 0, y, M->user);
   CHECK(y[SHM_LND_OUT_FZ_L] == 0.0 && y[SHM_LND_OUT_FZ_R] == 0.0);
   CHECK(y[SHM_LND_OUT_DELTA_L] < 0.0);

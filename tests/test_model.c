@@ -208,6 +208,12 @@ int main(void) {
   CHECK(m != NULL);
   CHECK(m == &shm_model_somieski);
   CHECK(shm_model_find("no-such-model") == NULL);
+  {
+    shm_error err;
+    CHECK(shm_model_named("somieski", &err) == m);
+    CHECK(shm_model_named("no-such-model", &err) == NULL && err.status == SHM_EINVAL);
+    CHECK(strstr(err.msg, "'no-such-model'") && strstr(err.msg, "somieski, gear5d, landing"));
+  }
   shm_params *ps = make_params();
   CHECK_CLOSE(ps->value[SHM_SOM_KAPPA], -270, 1e-15, 0);
   test_rhs(m, ps->value);

@@ -12,6 +12,9 @@
 #include "shimmy/simulate.h"
 #include "shimmy/somieski.h"
 
+/* The integrator's last failure, for the messages of failed checks. */
+static shm_error ode_err;
+
 static int failures = 0, checks = 0;
 
 #define CHECK(cond, ...)                                                                  \
@@ -102,13 +105,13 @@ static void test_closed_forms(const shm_ode_method *m) {
     CHECK(a && b, "create");
     if (!a || !b)
       return;
-    CHECK(shm_ode_init(a, 0.0, &xa0, HUGE_VAL) == SHM_OK, "init decay");
-    CHECK(shm_ode_init(b, 0.0, xb0, HUGE_VAL) == SHM_OK, "init oscillator");
+    CHECK(shm_ode_init(a, 0.0, &xa0, HUGE_VAL, &ode_err) == SHM_OK, "init decay");
+    CHECK(shm_ode_init(b, 0.0, xb0, HUGE_VAL, &ode_err) == SHM_OK, "init oscillator");
     for (size_t i = 0; i < 4; i++) {
       const double t = times[i];
-      CHECK(shm_ode_advance(a, t, x, NULL) == SHM_OK, "advance decay: %s", shm_ode_last_error(a));
+      CHECK(shm_ode_advance(a, t, x, NULL, &ode_err) == SHM_OK, "advance decay: %s", ode_err.msg);
       CHECK_NEAR(x[0], xa0 * exp(-LAMBDA * t), 300 * rtol * xa0, "decay");
-      CHECK(shm_ode_advance(b, t, x, NULL) == SHM_OK, "advance osc: %s", shm_ode_last_error(b));
+      CHECK(shm_ode_advance(b, t, x, NULL, &ode_err) == SHM_OK, "advance osc: %s", ode_err.msg);
       CHECK_NEAR(x[0], 2.385 * sin(OMEGA * t), 300 * rtol * 2.385, "oscillator x");
       CHECK_NEAR(x[1], 2.385 * cos(OMEGA * t), 300 * rtol * 2.385, "oscillator v");
       CHECK_NEAR(shm_ode_time(b), t, 0.0, "current time");
@@ -141,12 +144,12 @@ static void test_first_step(const shm_ode_method *m) {
   double x[1];
   for (int i = 0; i < 3; i++) {
     const double t0 = t0s[i];
-    CHECK(shm_ode_init(o, t0, &x0, HUGE_VAL) == SHM_OK, "init %d", i);
-    shm_status st = shm_ode_advance(o, t0 + 0.9e-4, x, NULL);
+    CHECK(shm_ode_init(o, t0, &x0, HUGE_VAL, &ode_err) == SHM_OK, "init %d", i);
+    shm_status st = shm_ode_advance(o, t0 + 0.9e-4, x, NULL, &ode_err);
     CHECK(st == SHM_OK, "init %d: t0 + 0.9 h_init in one step: status %d (%s)", i, (int)st,
-          shm_ode_last_error(o));
-    CHECK(shm_ode_init(o, t0, &x0, HUGE_VAL) == SHM_OK, "init %d again", i);
-    st = shm_ode_advance(o, t0 + 2.5e-4, x, NULL);
+          ode_err.msg);
+    CHECK(shm_ode_init(o, t0, &x0, HUGE_VAL, &ode_err) == SHM_OK, "init %d again", i);
+    st = shm_ode_advance(o, t0 + 2.5e-4, x, NULL, &ode_err);
     CHECK(st == SHM_EMAXSTEPS, "init %d: t0 + 2.5 h_init not in one step: status %d", i, (int)st);
   }
   shm_ode_destroy(o);
@@ -159,10 +162,10 @@ static void test_dense_output(const shm_ode_method *m) {
   const double rtol = 1e-10, x0[2] = {0.0, 1.0};
   shm_ode *o = make(m, &osc, rtol);
   double x[2], worst = 0;
-  shm_ode_init(o, 0.0, x0, 10.0);
+  shm_ode_init(o, 0.0, x0, 10.0, &ode_err);
   for (int i = 0; i <= 2000; i++) {
     const double t = 10.0 * i / 2000;
-    if (shm_ode_advance(o, t, x, NULL) != SHM_OK)
+    if (shm_ode_advance(o, t, x, NULL, &ode_err) != SHM_OK)
       break;
     worst = fmax(worst, fmax(fabs(x[0] - sin(OMEGA * t)), fabs(x[1] - cos(OMEGA * t))));
   }
@@ -206,10 +209,10 @@ static void test_order_on(const char *name, int decay, int series_order, int n0,
     shm_ode *o = shm_ode_create(m, decay ? &dec : &osc, &opt, NULL);
     double x[2];
     derr[k] = 0;
-    shm_ode_init(o, 0.0, x0, T);
+    shm_ode_init(o, 0.0, x0, T, &ode_err);
     for (int s = 0; s < 8 * n; s++) { /* 7 points inside each step, then its end */
       const double t = T * (s + 1) / (8.0 * n);
-      shm_ode_advance(o, t, x, NULL);
+      shm_ode_advance(o, t, x, NULL, &ode_err);
       if ((s + 1) % 8 != 0)
         derr[k] = fmax(derr[k], error(t, x));
     }
@@ -291,11 +294,11 @@ static void test_switch(const shm_ode_method *m, int jump) {
   const double rtol = 1e-9, x0 = 0.3, ts = 0.7;
   shm_ode *o = make(m, &sys, rtol);
   double x;
-  shm_ode_init(o, 0.0, &x0, HUGE_VAL);
+  shm_ode_init(o, 0.0, &x0, HUGE_VAL, &ode_err);
   for (int i = 1; i <= 22; i++) {
     const double t = 0.1 * i;
-    if (shm_ode_advance(o, t, &x, NULL) != SHM_OK) {
-      CHECK(0, "[%s] advance: %s", mname, shm_ode_last_error(o));
+    if (shm_ode_advance(o, t, &x, NULL, &ode_err) != SHM_OK) {
+      CHECK(0, "[%s] advance: %s", mname, ode_err.msg);
       break;
     }
     const double want = t < ts ? x0 + t : (jump ? 1 + 2.385 * (t - ts) : exp(t - ts));
@@ -333,15 +336,15 @@ static void test_events(const shm_ode_method *m) {
   shm_ode *o = make(m, &osc, 1e-12);
   double x[2];
   int n = 0;
-  shm_ode_set_events(o, 2, osc_events, dir, NULL);
-  shm_ode_init(o, 0.0, x0, HUGE_VAL);
+  shm_ode_set_events(o, 2, osc_events, dir, NULL, &ode_err);
+  shm_ode_init(o, 0.0, x0, HUGE_VAL, &ode_err);
   for (;;) {
     shm_ode_event ev;
-    const shm_status st = shm_ode_advance(o, 10.0, x, &ev);
+    const shm_status st = shm_ode_advance(o, 10.0, x, &ev, &ode_err);
     if (st == SHM_OK)
       break;
     CHECK(st == SHM_EEVENT && n < 4, "[%s] advance: status %d, %d events: %s", mname, st, n,
-          shm_ode_last_error(o));
+          ode_err.msg);
     if (st != SHM_EEVENT || n >= 4)
       break;
     CHECK_NEAR(ev.t, want_t[n], 1e-10, "event time");
@@ -468,9 +471,9 @@ static void test_somieski_switches(const shm_ode_method *m) {
   sys.taylor = probe_taylor;
   sys.user = &probe;
   shm_ode *o = make(m, &sys, 1e-8);
-  shm_ode_init(o, 0.0, x, 4.0);
-  const shm_status st = shm_ode_advance(o, 4.0, x, NULL);
-  CHECK(st == SHM_OK, "[%s] Somieski 4 s: %s", mname, shm_ode_last_error(o));
+  shm_ode_init(o, 0.0, x, 4.0, &ode_err);
+  const shm_status st = shm_ode_advance(o, 4.0, x, NULL, &ode_err);
+  CHECK(st == SHM_OK, "[%s] Somieski 4 s: %s", mname, ode_err.msg);
   shm_ode_stats stats;
   shm_ode_get_stats(o, &stats);
   CHECK(stats.switches > 100 && stats.switches == probe.n,
@@ -581,48 +584,64 @@ static void test_errors(const shm_ode_method *m) {
   opt.max_steps = 5;
   shm_system dec = {1, decay_rhs, NULL, 0, NULL, NULL, NULL, decay_taylor, 0};
   shm_ode *o = shm_ode_create(m, &dec, &opt, NULL);
-  shm_ode_init(o, 0.0, &x0, HUGE_VAL);
-  shm_status st = shm_ode_advance(o, 100.0, &x, NULL);
-  CHECK(st == SHM_EMAXSTEPS && strstr(shm_ode_last_error(o), "t = "),
-        "[%s] max_steps: status %d, message '%s'", mname, st, shm_ode_last_error(o));
+  shm_ode_init(o, 0.0, &x0, HUGE_VAL, &ode_err);
+  shm_status st = shm_ode_advance(o, 100.0, &x, NULL, &ode_err);
+  CHECK(st == SHM_EMAXSTEPS && ode_err.status == st && strstr(ode_err.msg, "t = "),
+        "[%s] max_steps: status %d, message '%s'", mname, st, ode_err.msg);
+  /* Every call's failure reaches the caller's report, with its reason. */
+  shm_error e = {SHM_OK, ""};
+  CHECK(shm_ode_advance(o, -1.0, &x, NULL, &e) == SHM_EINVAL && e.status == SHM_EINVAL &&
+            strstr(e.msg, "output time"),
+        "[%s] t_out before now: status %d, message '%s'", mname, e.status, e.msg);
+  const double x_nan = NAN;
+  CHECK(shm_ode_init(o, 0.0, &x_nan, HUGE_VAL, &e) == SHM_ENONFINITE &&
+            e.status == SHM_ENONFINITE && strstr(e.msg, "non-finite initial state"),
+        "[%s] NaN start: status %d, message '%s'", mname, e.status, e.msg);
+  CHECK(shm_ode_advance(o, 1.0, &x, NULL, &e) == SHM_EINVAL && strstr(e.msg, "not initialised"),
+        "[%s] advance before init: message '%s'", mname, e.msg);
+  CHECK(shm_ode_set_events(o, 1, NULL, NULL, NULL, &e) == SHM_EINVAL &&
+            strstr(e.msg, "without an event function"),
+        "[%s] events without a function: message '%s'", mname, e.msg);
+  CHECK(shm_ode_advance(NULL, 1.0, &x, NULL, &e) == SHM_EINVAL && strstr(e.msg, "no integrator"),
+        "[%s] NULL integrator: message '%s'", mname, e.msg);
   shm_ode_destroy(o);
 
   shm_system nan_sys = {1, nan_rhs, NULL, 0, NULL, NULL, NULL, nan_taylor, 0};
   o = make(m, &nan_sys, 1e-8);
-  shm_ode_init(o, 0.0, &x0, HUGE_VAL);
-  st = shm_ode_advance(o, 2.0, &x, NULL);
-  CHECK(st == SHM_ENONFINITE && strstr(shm_ode_last_error(o), "t = "),
+  shm_ode_init(o, 0.0, &x0, HUGE_VAL, &ode_err);
+  st = shm_ode_advance(o, 2.0, &x, NULL, &ode_err);
+  CHECK(st == SHM_ENONFINITE && strstr(ode_err.msg, "t = "),
         "[%s] NaN rhs: status %d (%s), message '%s'", mname, st, shm_strerror(st),
-        shm_ode_last_error(o));
+        ode_err.msg);
   shm_ode_destroy(o);
 
   shm_system fatal = {1, fatal_rhs, NULL, 0, NULL, NULL, NULL, fatal_taylor, 0};
   o = make(m, &fatal, 1e-8);
-  shm_ode_init(o, 0.0, &x0, HUGE_VAL);
-  st = shm_ode_advance(o, 2.0, &x, NULL);
-  CHECK(st == SHM_ERHS && strstr(shm_ode_last_error(o), "t = "),
+  shm_ode_init(o, 0.0, &x0, HUGE_VAL, &ode_err);
+  st = shm_ode_advance(o, 2.0, &x, NULL, &ode_err);
+  CHECK(st == SHM_ERHS && strstr(ode_err.msg, "t = "),
         "[%s] rhs -1: status %d (%s), message '%s'", mname, st, shm_strerror(st),
-        shm_ode_last_error(o));
+        ode_err.msg);
   shm_ode_destroy(o);
 
   long calls = 0;
   shm_system flaky = {1, flaky_rhs, NULL, 0, NULL, NULL, &calls, flaky_taylor, 0};
   o = make(m, &flaky, 1e-8);
-  shm_ode_init(o, 0.0, &x0, HUGE_VAL);
-  st = shm_ode_advance(o, 2.0, &x, NULL);
-  CHECK(st == SHM_OK, "[%s] recoverable rhs failures: %s", mname, shm_ode_last_error(o));
+  shm_ode_init(o, 0.0, &x0, HUGE_VAL, &ode_err);
+  st = shm_ode_advance(o, 2.0, &x, NULL, &ode_err);
+  CHECK(st == SHM_OK, "[%s] recoverable rhs failures: %s", mname, ode_err.msg);
   CHECK_NEAR(x, exp(-2 * LAMBDA), 300 * 1e-8, "after recoverable failures");
   shm_ode_destroy(o);
 
   shm_system bounded = {1, bounded_rhs, NULL, 0, NULL, NULL, NULL, bounded_taylor, 0};
   o = make(m, &bounded, 1e-8);
-  shm_ode_init(o, 0.0, &x0, 1.0);
-  st = shm_ode_advance(o, 0.37, &x, NULL);
+  shm_ode_init(o, 0.0, &x0, 1.0, &ode_err);
+  st = shm_ode_advance(o, 0.37, &x, NULL, &ode_err);
   if (st == SHM_OK)
-    st = shm_ode_advance(o, 1.0, &x, NULL);
-  CHECK(st == SHM_OK, "[%s] t_stop respected: %s", mname, shm_ode_last_error(o));
+    st = shm_ode_advance(o, 1.0, &x, NULL, &ode_err);
+  CHECK(st == SHM_OK, "[%s] t_stop respected: %s", mname, ode_err.msg);
   CHECK_NEAR(x, exp(-LAMBDA), 300 * 1e-8, "at t_stop");
-  CHECK(shm_ode_advance(o, 1.5, &x, NULL) == SHM_EINVAL, "[%s] t_out past t_stop accepted",
+  CHECK(shm_ode_advance(o, 1.5, &x, NULL, &ode_err) == SHM_EINVAL, "[%s] t_out past t_stop accepted",
         mname);
   shm_ode_destroy(o);
 }
@@ -670,8 +689,8 @@ static void test_taylor_grazing(void) {
   mname = "taylor";
   shm_ode *o = make(shm_ode_method_find("taylor"), &sys, 1e-6);
   double x[2];
-  shm_ode_init(o, 0.0, x0, HUGE_VAL);
-  CHECK(shm_ode_advance(o, 10.0, x, NULL) == SHM_OK, "grazing: %s", shm_ode_last_error(o));
+  shm_ode_init(o, 0.0, x0, HUGE_VAL, &ode_err);
+  CHECK(shm_ode_advance(o, 10.0, x, NULL, &ode_err) == SHM_OK, "grazing: %s", ode_err.msg);
   shm_ode_stats st;
   shm_ode_get_stats(o, &st);
   CHECK(times[0] == 4, "grazing: %g crossings of sin t = 0.999 in [0, 10], want 4", times[0]);

@@ -11,6 +11,9 @@
 #include "shimmy/shimmy.h"
 #include "shimmy/orbit.h"
 
+/* The integrator's last failure, for the messages of failed checks. */
+static shm_error ode_err;
+
 /* ---- test-hopf: r' = mu r - r^3, theta' = omega + b r^2, z' = -c z -------- */
 enum { HN_MU, HN_OMEGA, HN_B, HN_C };
 static const shm_var_info hn_states[] = {{"x", "-", ""}, {"y", "-", ""}, {"z", "-", ""}};
@@ -231,13 +234,13 @@ static void settle(const double *p, double t_end, double *psi_amp, double *alpha
   o.atol = 1e-13;
   shm_ode *ode = shm_ode_create(NULL, &sys, &o, NULL);
   ev_ctx ec = {p};
-  shm_ode_set_events(ode, 2, psi_events, NULL, &ec);
+  shm_ode_set_events(ode, 2, psi_events, NULL, &ec, &ode_err);
   double x[3] = {0.01, 0, 0};
-  shm_ode_init(ode, 0, x, t_end);
+  shm_ode_init(ode, 0, x, t_end, &ode_err);
   double t_max[2] = {0, 0}, psi_max = 0, psi_min = 0, y_max = 0, y_min = 0;
   for (;;) {
     shm_ode_event ev;
-    const shm_status st = shm_ode_advance(ode, t_end, x, &ev);
+    const shm_status st = shm_ode_advance(ode, t_end, x, &ev, &ode_err);
     if (st != SHM_EEVENT)
       break;
     if (ev.which == 0 && ev.direction < 0) { /* psi_dot falls through 0: psi max */

@@ -326,6 +326,10 @@ shm_status shm_model_validate(const shm_model *m, shm_error *err);
 size_t shm_model_count(void);
 const shm_model *shm_model_at(size_t i);
 const shm_model *shm_model_find(const char *name); /* NULL if unknown */
+/* As shm_model_find, and for a name that is not a built-in model's: NULL
+ * with SHM_EINVAL in err, the message listing the known names (and saying
+ * that a plugin is given by its file, e.g. ./mygear.so). */
+const shm_model *shm_model_named(const char *name, shm_error *err);
 
 /* Index of a state / parameter / output by name, or -1. */
 long shm_model_state_index(const shm_model *m, const char *name);

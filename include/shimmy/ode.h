@@ -135,14 +135,18 @@ shm_ode *shm_ode_create(const shm_ode_method *method, const shm_system *sys,
 void shm_ode_destroy(shm_ode *ode); /* NULL-safe */
 
 /* User events (may be called before shm_ode_init; n = 0 removes them).
- * `direction` is copied. */
+ * `direction` is copied. Returns SHM_OK; SHM_EINVAL (n > 0 without g),
+ * SHM_ENOMEM, with the reason in err. */
 shm_status shm_ode_set_events(shm_ode *ode, size_t n, shm_event_fn g, const int *direction,
-                              void *user);
+                              void *user, shm_error *err);
 
 /* Start at (t0, x0). Integration runs forward in time. `t_stop` is a hard
  * limit the method never steps past (e.g. the end of the run, or where a
- * time-dependent model stops being defined); HUGE_VAL for none. */
-shm_status shm_ode_init(shm_ode *ode, double t0, const double *x0, double t_stop);
+ * time-dependent model stops being defined); HUGE_VAL for none. Returns
+ * SHM_OK; SHM_EINVAL (t0 not finite, t_stop before t0), SHM_ENONFINITE (a
+ * non-finite x0) or the method's own failure, with the reason in err. */
+shm_status shm_ode_init(shm_ode *ode, double t0, const double *x0, double t_stop,
+                        shm_error *err);
 
 /* Advance to t_out (>= the current time, <= t_stop) and write x(t_out) from
  * dense output: SHM_OK. Steps are never shortened for t_out (they may end
@@ -151,15 +155,15 @@ shm_status shm_ode_init(shm_ode *ode, double t0, const double *x0, double t_stop
  * return SHM_EEVENT with *ev and x(ev->t) (ev may be NULL only if no events
  * are set); the next call continues past it. On failure returns SHM_EMAXSTEPS,
  * SHM_ESTEPSIZE, SHM_ENONFINITE, SHM_ERHS or SHM_ESOLVER with the reason and
- * time in shm_ode_last_error (SHM_ESOLVER: with CVODE's flag name). After
- * SHM_EMAXSTEPS the next call continues; after the others the integrator
- * needs shm_ode_init again. */
-shm_status shm_ode_advance(shm_ode *ode, double t_out, double *x, shm_ode_event *ev);
+ * time in err (SHM_ESOLVER: with CVODE's flag name); SHM_EEVENT leaves err
+ * untouched. After SHM_EMAXSTEPS the next call continues; after the others
+ * the integrator needs shm_ode_init again. */
+shm_status shm_ode_advance(shm_ode *ode, double t_out, double *x, shm_ode_event *ev,
+                           shm_error *err);
 
 /* Current time (where the caller is: the last t_out or event time). */
 double shm_ode_time(const shm_ode *ode);
 void shm_ode_get_stats(const shm_ode *ode, shm_ode_stats *stats);
-const char *shm_ode_last_error(const shm_ode *ode);
 
 #ifdef __cplusplus
 }

@@ -10,8 +10,14 @@
  * status and a message naming the input at fault. Create functions too:
  * shm_params_create, shm_params_clone, shm_ode_create, shm_flow_create,
  * shm_csv_open, shm_plot_create, shm_simulation_csv_open never return NULL
- * without a reason in err. The library never prints and never exits
- * (PLplot's few unrecoverable errors aside: shimmy/plot.h).
+ * without a reason in err; so do the integrator's calls (shm_ode_set_events,
+ * shm_ode_init, shm_ode_advance). Lookups answer "not there" without an
+ * error: shm_model_find and shm_ode_method_find return NULL, the
+ * shm_model_*_index functions -1; shm_model_named is the lookup that says
+ * why (the known names). A figure's adding functions (shm_plot_line, ...)
+ * return a status and the figure remembers the first failure, which
+ * shm_plot_finish hands to its err. The library never prints and never
+ * exits (PLplot's few unrecoverable errors aside: shimmy/plot.h).
  *
  * Ownership. What a call creates, the caller owns and releases with the
  * function named beside it: X_create / X_destroy (params, ode, flow, plot),

@@ -219,14 +219,9 @@ const shm_model *cli_loaded_plugin(const char *path) {
 int cli_find_model(const char *name, const shm_model **model) {
   *model = NULL;
   if (!shm_model_is_plugin_path(name)) {
-    *model = shm_model_find(name);
-    if (*model)
-      return CLI_OK;
-    fprintf(stderr, "shimmy: --model %s: unknown model (known:", name);
-    for (size_t i = 0; i < shm_model_count(); i++)
-      fprintf(stderr, " %s", shm_model_at(i)->name);
-    fprintf(stderr, "; or a plugin's file, e.g. ./mygear.so)\n");
-    return CLI_USAGE;
+    shm_error err;
+    *model = shm_model_named(name, &err);
+    return *model ? CLI_OK : cli_error(CLI_USAGE, "--model %s: %s", name, err.msg);
   }
   *model = cli_loaded_plugin(name);
   if (*model)

@@ -1,4 +1,5 @@
 /* registry.c: the list of models, and lookups by name. Add a model here. */
+#include <stdio.h>
 #include <string.h>
 
 #include "shimmy/gear5d.h"
@@ -20,6 +21,21 @@ const shm_model *shm_model_find(const char *name) {
   for (size_t i = 0; name && i < shm_model_count(); i++)
     if (strcmp(registry[i]->name, name) == 0)
       return registry[i];
+  return NULL;
+}
+
+const shm_model *shm_model_named(const char *name, shm_error *err) {
+  const shm_model *m = shm_model_find(name);
+  if (m)
+    return m;
+  char known[256] = "";
+  size_t len = 0;
+  for (size_t i = 0; i < shm_model_count() && len < sizeof known; i++)
+    len += (size_t)snprintf(known + len, sizeof known - len, "%s%s", i ? ", " : "",
+                            registry[i]->name);
+  shm_error_set(err, SHM_EINVAL,
+                "unknown model '%s' (known: %s; or a plugin's file, e.g. ./mygear.so)",
+                name ? name : "(null)", known);
   return NULL;
 }
 

@@ -188,9 +188,11 @@ fail:
 }
 
 shm_status shm_ode_set_events(shm_ode *o, size_t n, shm_event_fn g, const int *direction,
-                              void *user) {
-  if (!o || (n > 0 && !g))
-    return SHM_EINVAL;
+                              void *user, shm_error *err) {
+  if (!o)
+    return shm_error_set(err, SHM_EINVAL, "ode: no integrator");
+  if (n > 0 && !g)
+    return shm_error_set(err, SHM_EINVAL, "ode: %zu events without an event function", n);
   free(o->ev_dir);
   free(o->pend);
   free(o->pend_x);
@@ -201,7 +203,7 @@ shm_status shm_ode_set_events(shm_ode *o, size_t n, shm_event_fn g, const int *d
   o->ev_fn = n ? g : NULL;
   o->ev_user = user;
   if (fn_set_alloc(&o->ev, n) != 0)
-    return SHM_ENOMEM;
+    return shm_error_set(err, SHM_ENOMEM, "ode: out of memory for %zu events", n);
   if (n == 0)
     return SHM_OK;
   o->ev_dir = calloc(n, sizeof(int));
@@ -210,7 +212,7 @@ shm_status shm_ode_set_events(shm_ode *o, size_t n, shm_event_fn g, const int *d
   if (!o->ev_dir || !o->pend || !o->pend_x) {
     o->ev_fn = NULL;
     fn_set_free(&o->ev);
-    return SHM_ENOMEM;
+    return shm_error_set(err, SHM_ENOMEM, "ode: out of memory for %zu events", n);
   }
   for (size_t i = 0; i < n; i++)
     o->ev_dir[i] = direction ? direction[i] : 0;
@@ -587,9 +589,7 @@ static shm_status take_step(shm_ode *o) {
   }
 }
 
-shm_status shm_ode_init(shm_ode *o, double t0, const double *x0, double t_stop) {
-  if (!o || !x0)
-    return SHM_EINVAL;
+static shm_status ode_init(shm_ode *o, double t0, const double *x0, double t_stop) {
   o->initialized = 0;
   if (!isfinite(t0) || isnan(t_stop) || t_stop < t0)
     return fail(o, SHM_EINVAL, "invalid start t0 = %g or stop time %g", t0, t_stop);
@@ -626,9 +626,7 @@ static shm_status pop_event(shm_ode *o, double *x, shm_ode_event *ev) {
   return SHM_EEVENT;
 }
 
-shm_status shm_ode_advance(shm_ode *o, double t_out, double *x, shm_ode_event *ev) {
-  if (!o || !x)
-    return SHM_EINVAL;
+static shm_status ode_advance(shm_ode *o, double t_out, double *x, shm_ode_event *ev) {
   if (!o->initialized)
     return fail(o, SHM_EINVAL, "integrator not initialised (shm_ode_init)");
   if (!(t_out >= o->t_cur && t_out <= o->t_stop))
@@ -656,6 +654,29 @@ shm_status shm_ode_advance(shm_ode *o, double t_out, double *x, shm_ode_event *e
   }
 }
 
+/* The public calls: the driver keeps its message in o->msg; a failure is
+ * handed to the caller's err (SHM_EEVENT is an answer, not a failure). */
+static shm_status report(const shm_ode *o, shm_status st, shm_error *err) {
+  if (st != SHM_OK && st != SHM_EEVENT)
+    shm_error_set(err, st, "%s", o->msg[0] ? o->msg : shm_strerror(st));
+  return st;
+}
+
+shm_status shm_ode_init(shm_ode *o, double t0, const double *x0, double t_stop,
+                        shm_error *err) {
+  if (!o || !x0)
+    return shm_error_set(err, SHM_EINVAL, "ode: %s", o ? "no initial state" : "no integrator");
+  return report(o, ode_init(o, t0, x0, t_stop), err);
+}
+
+shm_status shm_ode_advance(shm_ode *o, double t_out, double *x, shm_ode_event *ev,
+                           shm_error *err) {
+  if (!o || !x)
+    return shm_error_set(err, SHM_EINVAL, "ode: %s", o ? "no state buffer" : "no integrator");
+  o->msg[0] = '\0';
+  return report(o, ode_advance(o, t_out, x, ev), err);
+}
+
 double shm_ode_time(const shm_ode *o) { return o ? o->t_cur : NAN; }
 
 void shm_ode_get_stats(const shm_ode *o, shm_ode_stats *st) {
@@ -670,5 +691,3 @@ void shm_ode_get_stats(const shm_ode *o, shm_ode_stats *st) {
   st->switches = o->count.switches;
   st->events = o->count.events;
 }
-
-const char *shm_ode_last_error(const shm_ode *o) { return o ? o->msg : "no integrator"; }

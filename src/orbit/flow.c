@@ -256,10 +256,12 @@ static shm_ode *get_ode(shm_flow *fl, int cfg, int events, shm_error *err) {
   sys.on_switch = flow_on_switch;
   sys.user = &fl->c;
   shm_ode *ode = shm_ode_create(fl->method, &sys, &fl->opt, err);
+  shm_error ee;
   if (ode && events &&
-      shm_ode_set_events(ode, m->n_states + m->n_outputs, flow_events, NULL, &fl->c) != SHM_OK) {
+      shm_ode_set_events(ode, m->n_states + m->n_outputs, flow_events, NULL, &fl->c, &ee) !=
+          SHM_OK) {
     shm_ode_destroy(ode);
-    shm_error_set(err, SHM_ENOMEM, "flow: out of memory for the events of model '%s'", m->name);
+    shm_error_set(err, ee.status, "flow: the events of model '%s': %s", m->name, ee.msg);
     ode = NULL;
   }
   fl->ode[cfg][events] = ode;
@@ -313,10 +315,10 @@ shm_status shm_flow_run(shm_flow *fl, const double *p, const double *x0, double 
     }
     note_extrema(c, 0.0, u);
   }
-  shm_status st = shm_ode_init(ode, 0.0, u, T);
+  shm_status st = shm_ode_init(ode, 0.0, u, T, &oe);
   while (st == SHM_OK) {
     shm_ode_event ev;
-    st = shm_ode_advance(ode, T, u, &ev);
+    st = shm_ode_advance(ode, T, u, &ev, &oe);
     if (st == SHM_EEVENT) {
       note_extrema(c, ev.t, u);
       st = SHM_OK;
@@ -328,7 +330,7 @@ shm_status shm_flow_run(shm_flow *fl, const double *p, const double *x0, double 
   shm_ode_get_stats(ode, &fl->last);
   if (st != SHM_OK)
     return shm_error_set(err, st, "flow of model '%s' over T = %.17g s: %s", m->name, T,
-                         shm_ode_last_error(ode));
+                         oe.msg);
   if (c->rhs_failed)
     return shm_error_set(err, SHM_ERHS, "flow of model '%s': right-hand side failed", m->name);
   if (events)

@@ -177,11 +177,12 @@ shm_status shm_settle(const shm_model *model, const double *p, const shm_ode_met
     return shm_error_set(err, oe.status, "settle: %s", oe.msg);
   event_ctx ec = {.ctx = &ctx, .sec = opt->section_state, .out = opt->amp_output};
   const int dirs[2] = {0, 0};
-  shm_status st = shm_ode_set_events(ode, opt->amp_output >= 0 ? 2 : 1, settle_events, dirs, &ec);
+  shm_status st =
+      shm_ode_set_events(ode, opt->amp_output >= 0 ? 2 : 1, settle_events, dirs, &ec, &oe);
   if (st == SHM_OK)
-    st = shm_ode_init(ode, 0.0, x, opt->t_max);
+    st = shm_ode_init(ode, 0.0, x, opt->t_max, &oe);
   if (st != SHM_OK) {
-    shm_error_set(err, st, "settle: %s", shm_ode_last_error(ode));
+    shm_error_set(err, st, "settle: %s", oe.msg);
     shm_ode_destroy(ode);
     return st;
   }
@@ -197,7 +198,7 @@ shm_status shm_settle(const shm_model *model, const double *p, const shm_ode_met
   res->outcome = SHM_SETTLE_NOT_SETTLED;
   for (;;) {
     shm_ode_event ev;
-    st = shm_ode_advance(ode, t_next, x, &ev);
+    st = shm_ode_advance(ode, t_next, x, &ev, &oe);
     if (st == SHM_OK) {
       for (size_t i = 0; i < n; i++)
         peak[i] = fmax(peak[i], fabs(x[i] - xeq[i]));
@@ -218,7 +219,7 @@ shm_status shm_settle(const shm_model *model, const double *p, const shm_ode_met
       continue;
     }
     if (st != SHM_EEVENT) {
-      shm_error_set(err, st, "settle: %s", shm_ode_last_error(ode));
+      shm_error_set(err, st, "settle: %s", oe.msg);
       break;
     }
     st = SHM_OK;

@@ -77,8 +77,9 @@ static double step_budget(double t_end, double n_samples) {
  * then t_end itself. Integration: shm_ode with t_stop = t_end. On running
  * out of the step budget: SHM_ENOCONV, the time reached in *t_stopped. */
 static shm_status run(shm_ode *ode, shm_model_ctx *c, double *x, double *y, double t_end,
-                      double dt, shm_sample_fn sample, void *user, double *t_stopped) {
-  shm_status st = shm_ode_init(ode, 0.0, x, t_end);
+                      double dt, shm_sample_fn sample, void *user, double *t_stopped,
+                      shm_error *oe) {
+  shm_status st = shm_ode_init(ode, 0.0, x, t_end, oe);
   const double n_below = ceil(t_end / dt - 1e-9);
   if (st != SHM_OK)
     return st;
@@ -87,7 +88,7 @@ static shm_status run(shm_ode *ode, shm_model_ctx *c, double *x, double *y, doub
   const double budget = step_budget(t_end, n_below + 1);
   for (double i = 1; i <= n_below; i++) {
     const double t = i < n_below ? i * dt : t_end;
-    if ((st = shm_ode_advance(ode, t, x, NULL)) != SHM_OK)
+    if ((st = shm_ode_advance(ode, t, x, NULL, oe)) != SHM_OK)
       return st;
     shm_ode_stats s;
     shm_ode_get_stats(ode, &s);
@@ -125,7 +126,7 @@ shm_status shm_simulate(const shm_model *model, const double *p, const shm_ode_m
   shm_ode *ode = shm_ode_create(method, &sys, opt, &oe);
   double t_stopped = -1;
   shm_status st =
-      ode ? run(ode, &ctx, x, x + n, t_end, dt, sample, user, &t_stopped) : oe.status;
+      ode ? run(ode, &ctx, x, x + n, t_end, dt, sample, user, &t_stopped, &oe) : oe.status;
   if (st != SHM_OK && t_stopped >= 0)
     shm_error_set(err, st,
                   "simulate: stopped at t = %g s of %g s: more than %.3g steps, the run's step "
@@ -134,7 +135,7 @@ shm_status shm_simulate(const shm_model *model, const double *p, const shm_ode_m
                   t_stopped, t_end, step_budget(t_end, ceil(t_end / dt - 1e-9) + 1),
                   shm_ode_method_name(method));
   else if (st != SHM_OK)
-    shm_error_set(err, st, "simulate: %s", ode ? shm_ode_last_error(ode) : oe.msg);
+    shm_error_set(err, st, "simulate: %s", oe.msg);
   if (stats && ode)
     shm_ode_get_stats(ode, stats);
   shm_ode_destroy(ode);
