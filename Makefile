@@ -8,6 +8,7 @@
 #   make install PREFIX=P   build, then install the library, headers, pkg-config
 #               file, CMake package, the tool and its manual page under P
 #               (default /usr/local)
+#   make dist   a source archive shimmy-VERSION.tar.gz of the committed tree (git archive)
 BUILD      ?= build
 BUILD_SAN  ?= build-san
 BUILD_FUZZ ?= build-fuzz
@@ -19,7 +20,7 @@ JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
 PREFIX     ?= /usr/local
 
-.PHONY: all deps build demo test test-fast sanitize install fuzz-build fuzz fuzz-smoke bench clean
+.PHONY: all deps build demo test test-fast sanitize install dist fuzz-build fuzz fuzz-smoke bench clean
 
 all: build
 
@@ -70,6 +71,11 @@ test: test-fast sanitize fuzz-smoke
 
 install: build
 	@cmake --install $(BUILD) --prefix $(PREFIX)
+
+VERSION = $(shell grep -m1 -o 'shimmy VERSION [0-9.]*' CMakeLists.txt | cut -d' ' -f3)
+dist:
+	@git archive --prefix=shimmy-$(VERSION)/ -o shimmy-$(VERSION).tar.gz HEAD
+	@echo "shimmy-$(VERSION).tar.gz"
 
 bench: build
 	@bash scripts/install-deps.sh --bench
