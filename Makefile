@@ -41,7 +41,7 @@ test-fast: build
 sanitize: deps
 	@cmake -S . -B $(BUILD_SAN) -DCMAKE_BUILD_TYPE=Debug -DSHIMMY_SANITIZE=ON $(CMAKE_FLAGS) >/dev/null
 	@cmake --build $(BUILD_SAN) -j $(JOBS)
-	@cd $(BUILD_SAN) && ctest --output-on-failure -j $(JOBS) -LE 'slow|snapshot'
+	@cd $(BUILD_SAN) && ctest --output-on-failure -j $(JOBS) -LE 'slow|snapshot|docs'
 
 # clang with libFuzzer; only the fuzz targets are built there.
 fuzz-build: deps

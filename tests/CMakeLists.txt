@@ -77,3 +77,9 @@ endif()
 # or looks a variable up by a literal name (roles instead, model.h).
 add_test(NAME lint_model_names COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/test_model_names.sh
   ${PROJECT_SOURCE_DIR})
+
+# The commands the tutorial shows print what it says (tests/docs/run_commands.py).
+add_test(NAME docs_tutorial COMMAND /usr/bin/python3
+  ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_commands.py $<TARGET_FILE:shimmy>
+  ${PROJECT_SOURCE_DIR}/docs/tutorial.md)
+set_tests_properties(docs_tutorial PROPERTIES LABELS docs)
