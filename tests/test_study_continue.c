@@ -145,17 +145,32 @@ static void check_births(const shm_continue_result *r, const shm_params *ps, siz
     if (h->branch != 0 || h->type != SHM_PT_HB)
       continue;
     const shm_branch *cy = cycles_from(r, h->point);
+    /* No branch from it: a branch from another Hopf point must end at it
+     * (the family between two Hopf points is one branch); its last points
+     * are then the cycles next to this one, read backwards. */
+    int from_end = 0;
+    if (!cy)
+      for (size_t b = 0; b < r->n_branches && !cy; b++) {
+        const shm_branch *c = &r->branch[b];
+        from_end = c->kind == SHM_BRANCH_CYCLES && c->n > 3 &&
+                   fabs(c->pt[c->n - 1].param - h->param) < 1e-2 * h->param;
+        if (from_end)
+          cy = c;
+      }
     CHECK(cy != NULL && cy->n > 3);
     if (!cy || cy->n <= 3)
       continue;
+    const shm_cont_point *pt1 = &cy->pt[from_end ? cy->n - 1 : 1];
+    const shm_cont_point *pt2 = &cy->pt[from_end ? cy->n - 2 : 2];
+    const shm_cont_point *pt3 = &cy->pt[from_end ? cy->n - 3 : 3];
     const double T_hopf = 2 * M_PI / eq->pt[h->point].omega;
     /* The first cycle after the Hopf point: amplitude ~ 1 % of the
      * Hopf eigenvector's, the period within 1e-3 (it moves with the
      * square of the amplitude); the second further from it. */
-    CHECK_CLOSE(cy->pt[1].period, T_hopf, 1e-3, 0);
-    CHECK(fabs(cy->pt[1].period - T_hopf) <= fabs(cy->pt[3].period - T_hopf));
+    CHECK_CLOSE(pt1->period, T_hopf, 1e-3, 0);
+    CHECK(fabs(pt1->period - T_hopf) <= fabs(pt3->period - T_hopf));
     double p[SHM_MAX_PARAMS], re[64], im[64];
-    const double mu = cy->pt[1].param;
+    const double mu = pt1->param;
     shm_params_eval(ps, 1, &r->param, &mu, p);
     shm_error err;
     CHECK_STATUS(shm_linear_eig(ps->model, p, re, im, &err), SHM_OK);
@@ -169,11 +184,11 @@ static void check_births(const shm_continue_result *r, const shm_params *ps, siz
     if (h->l1 < 0) {
       CHECK(re[crit] > 0);
       if (others_stable)
-        CHECK(cy->pt[1].stable == 1 && cy->pt[2].stable == 1);
+        CHECK(pt1->stable == 1 && pt2->stable == 1);
       ++*n_super;
     } else {
       CHECK(re[crit] < 0);
-      CHECK(cy->pt[1].stable == 0 && cy->pt[2].stable == 0);
+      CHECK(pt1->stable == 0 && pt2->stable == 0);
       ++*n_sub;
     }
   }
@@ -262,8 +277,11 @@ static int same_branches(const shm_continue_result *a, const shm_continue_result
   return 1;
 }
 
-/* (b) gear5d: two subcritical Hopf points, their cycles; (c) the same
- * result on one and two threads (the two cycle branches run in parallel). */
+/* (b) gear5d: two subcritical Hopf points, their cycles: one family from
+ * one to the other, one branch, and the lateral family that no Hopf point
+ * in the range gives (from the automatic starts); (c) the same result on
+ * one and two threads (the two cycle branches from the Hopf points run in
+ * parallel). */
 static void test_gear5d_threads(void) {
   shm_params *ps = gear("gear5d", "Fz=180000", NULL);
   shm_continue_options o = shm_continue_options_default();
@@ -278,6 +296,11 @@ static void test_gear5d_threads(void) {
   if (r1 && r2) {
     CHECK(r1->n_branches == 3);
     CHECK(same_branches(r1, r2));
+    /* branch 1 from the first Hopf point, branch 2 from a start of no
+     * Hopf point (a cycle at an end of the range, stable there) */
+    CHECK(r1->origin_branch[1] == 0 && r1->origin_branch[2] == (size_t)-1);
+    const shm_branch *lat = &r1->branch[2];
+    CHECK(lat->n > 2 && lat->pt[0].type == SHM_PT_EP && lat->pt[lat->n - 1].type == SHM_PT_EP);
     size_t n_super = 0, n_sub = 0;
     check_births(r1, ps, &n_super, &n_sub);
     CHECK(n_sub == 2 && n_super == 0);

@@ -21,12 +21,16 @@
  *      curve through two Hopf points is given once);
  *   3. the cycle branches (one parameter with `cycles`; with has_param2 only
  *      for curves & SHM_CONTINUE_LP_CURVES, whose starts they give): from
- *      every Hopf point, or with start_df from every cycle the describing
- *      function (shimmy/df.h) predicts at ps's value of `param`, shot
+ *      every Hopf point (but one where a branch from an earlier Hopf point
+ *      ended: the family between two Hopf points is one branch), then with
+ *      `seek` (one parameter, the default) from the automatic starts below;
+ *      or with start_df from every cycle the describing function
+ *      (shimmy/df.h) predicts at ps's value of `param`, shot
  *      (shimmy/orbit.h) and continued both ways, but for cycles on a branch
  *      found already. With dry friction the equilibrium is a stick set: its
  *      branch and HB are those of the linearisation without the friction,
- *      and no cycle grows from that HB: use start_df;
+ *      and no cycle grows from that HB: the automatic starts find them (with
+ *      the LP curves, use start_df);
  *   4. with curves & SHM_CONTINUE_LP_CURVES: the curve of folds of cycles
  *      through every LP point of the cycle branches, but for folds on a
  *      curve computed before.
@@ -107,6 +111,16 @@ typedef struct {
    * ps's value of param (which must lie in [lo, hi]) instead of the Hopf
    * points; one parameter with cycles, or with the LP curves. Default 0. */
   int start_df;
+  /* One parameter with cycles, without start_df: 1 (default) the cycle
+   * branches start also, after the Hopf points', from the describing
+   * function's cycles at ps's value of param (if inside the range) and at
+   * lo and hi, and from the cycles settled by simulation at lo and hi from
+   * a small and a large disturbance (0.01 and 1 on the section state, as
+   * limit-cycle's), each shot and continued both ways unless it lies on a
+   * branch found already: families that no Hopf point in the range gives
+   * (unstable at every parameter value, or with dry friction); 0: the Hopf
+   * points only. */
+  int seek;
   /* The kernels' settings (shimmy/continuation.h): the defaults of
    * shm_cont_options_default but ds = 1 and ds_max = 5 (scaled arclength:
    * about 1 % of the range per step). cont.uz (SI values of param, n_uz of
@@ -178,7 +192,9 @@ shm_continue_options shm_continue_options_default(void);
  *                            role when param is SHM_CONTINUE_SPEED;
  *   SHM_ENOTFOUND            no Hopf point in the range where cycles or
  *                            curves start from one (the message gives max
- *                            Re(lambda) along the branch), or no branch of
+ *                            Re(lambda) along the branch; with `seek`, when
+ *                            the automatic starts found no cycle either),
+ *                            or no branch of
  *                            the kinds asked for (the cycles; with
  *                            has_param2 the curves) could be computed (the
  *                            message gives the failures);

@@ -77,6 +77,7 @@ static int parse_options(const cli_common *common, const cli_args *args, const s
   o->has_param2 = two;
   o->cycles = cli_get(args, "no-cycles") == NULL;
   o->start_df = cli_get(args, "start-df") != NULL;
+  o->seek = cli_get(args, "hopf-only") == NULL;
   o->control.threads = common->threads;
   long max_points = 0, max_iter = 0;
   double pscale = 0.0, pscale2 = 0.0;
@@ -143,6 +144,9 @@ static int parse_options(const cli_common *common, const cli_args *args, const s
   if (o->start_df && (!o->cycles || (two && !lp)))
     return cli_error(CLI_USAGE, "continue: --start-df continues cycles in one parameter (not with "
                                 "--no-cycles; with --param2 only for the folds of --curves lp)");
+  if (!o->seek && (o->start_df || two || !o->cycles))
+    return cli_error(CLI_USAGE, "continue: --hopf-only chooses the starts of one-parameter cycle "
+                                "branches (not with --start-df, --param2 or --no-cycles)");
   if (o->start_df && !(ps->value[ip] >= o->lo && ps->value[ip] <= o->hi))
     return cli_error(CLI_USAGE,
                      "continue --start-df: the current value %s = %g %s (from --set or the "
@@ -226,6 +230,9 @@ static const cli_option continue_options[] = {
      "start the cycle branches from the describing-function predictions at the current "
      "parameter values (shot, then continued both ways) instead of the Hopf points: cycles "
      "not born at a Hopf point, e.g. dry friction's unstable inner cycle", 0},
+    {"hopf-only", 0, NULL,
+     "start the cycle branches from the Hopf points only (default: also from the "
+     "describing function and from simulation at the range's ends, see below)", 0},
     {"method", 1, "NAME", "integrator for the cycles: dopri5 (default), dop853, cvode, cvode-adams", 0},
     {"rtol", 1, "TOL", "relative tolerance of the cycle integration (default 1e-10)", 0},
     {"atol", 1, "TOL", "absolute tolerance of the cycle integration (default 1e-12)", 0},
@@ -234,7 +241,7 @@ static const cli_option continue_options[] = {
 const cli_command cli_cmd_continue = {
     .name = "continue",
     .summary = "continuation of equilibria, Hopf points, limit cycles and folds of cycles",
-    .usage = "--param NAME=MIN:MAX [--param2 NAME=MIN:MAX [--curves hopf,lp]] [--start-df] "
+    .usage = "--param NAME=MIN:MAX [--param2 NAME=MIN:MAX [--curves hopf,lp]] [--start-df | --hopf-only] "
              "[--uz V1,...] "
              "[--set ...] [--out FILE] [--plot FILE]",
     .details =
@@ -249,13 +256,21 @@ const cli_command cli_cmd_continue = {
         "cycle branches (the edge of a bistable region: between a subcritical Hopf curve\n"
         "and its LP curve a stable equilibrium and a stable cycle coexist); the cycle\n"
         "branches are then in the output too. docs/continuation.md has the method.\n"
-        "With --start-df the cycle branches start instead from the cycles the describing\n"
-        "function (as in df) predicts at the current value of --param (--set), each\n"
-        "converged by shooting and continued both ways: cycles not born at a Hopf point.\n"
+        "Every cycle family in the range: in one parameter the cycle branches start, after\n"
+        "the Hopf points', also from the cycles the describing function (as in df) predicts\n"
+        "at the current value of --param (if inside the range) and at both ends, and from\n"
+        "the motion simulated at both ends from a small and a large disturbance (0.01 and 1\n"
+        "on the torsion angle, as limit-cycle's), each converged by shooting and continued\n"
+        "both ways unless it lies on a branch found already: families that no Hopf point in\n"
+        "the range gives (unstable at every speed, or beyond a fold). A branch from one\n"
+        "Hopf point that ends at another is the whole family: none starts from the other.\n"
+        "--hopf-only keeps to the Hopf points. With --start-df the cycle branches start\n"
+        "only from the describing function's cycles at the current value of --param (--set).\n"
         "With dry friction the equilibrium is a stick set: its branch and HB are those of\n"
         "the linearisation without the friction (the reference mode 0, where the Coulomb\n"
-        "moment has no derivative), and no cycle grows from that HB: use --start-df (with\n"
-        "--param2 and --curves lp, for the folds of these branches). docs/friction.md.\n"
+        "moment has no derivative), and no cycle grows from that HB: the branches come from\n"
+        "the describing function and simulation (with --param2 and --curves lp, use\n"
+        "--start-df for the folds of these branches). docs/friction.md.\n"
         "Steps: the arclength is measured with each parameter in units of --param-scale\n"
         "(default 1 % of its range), the period relative to the first one, the states of\n"
         "cycles scaled by the Hopf eigenvector (largest component 1, SI units), or by the\n"

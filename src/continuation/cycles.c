@@ -216,7 +216,9 @@ static int cy_stop(void *vc, const double *u, char *why, size_t len) {
  * d_u - d_v) while small (d_v < CY_NEAR_HOPF times the branch's largest)
  * means the next step would: v is recorded, then the branch ends (it would
  * otherwise turn through the degenerate zero-amplitude point, with spurious
- * LP and BP labels there). */
+ * LP and BP labels there). A step from a small cycle (d_u < CY_NEAR_HOPF
+ * times the largest) that is longer than d_u and ends farther out (d_v >
+ * d_u) turned round that point: the branch ends at u. */
 #define CY_NEAR_HOPF 0.1
 static int cy_end_between(void *vc, const double *u, const double *v, char *why, size_t len) {
   cy_ctx *c = vc;
@@ -225,20 +227,32 @@ static int cy_end_between(void *vc, const double *u, const double *v, char *why,
   cont_params(c->ps, 1, &c->ip, &mu, c->p);
   if (!c->m->equilibrium || shm_model_equilibrium(c->m, c->p, xe) != 0)
     memcpy(xe, c->x_eq, n * sizeof *xe);
-  double dot = 0.0, du = 0.0, dv = 0.0;
+  double dot = 0.0, du = 0.0, dv = 0.0, step = 0.0;
   for (size_t i = 0; i < n; i++) {
     const double a = (u[i] - xe[i]) / c->sx[i], b = (v[i] - xe[i]) / c->sx[i];
     dot += a * b;
     du += a * a;
     dv += b * b;
+    step += (b - a) * (b - a);
   }
   du = sqrt(du);
   dv = sqrt(dv);
+  step = sqrt(step);
   c->d_max = fmax(c->d_max, fmax(du, dv));
   if (dot < 0.0) {
     snprintf(why, len,
              "the cycle shrank onto the equilibrium between %s = %.10g and %.10g (a Hopf point)",
              c->m->params[c->ip].name, u[n + 1], v[n + 1]);
+    return 1;
+  }
+  /* Turned back at a small cycle by a step longer than the cycle's own
+   * distance from the equilibrium: the branch went round the zero-amplitude
+   * point, not round a fold of cycles (which steps of that size resolve). */
+  const int first_from_hopf = c->hopf_start && c->br->n <= 1;
+  if (!first_from_hopf && du < CY_NEAR_HOPF * c->d_max && dv > du && step > du) {
+    snprintf(why, len,
+             "the cycle shrank onto the equilibrium next to %s = %.10g (a Hopf point)",
+             c->m->params[c->ip].name, u[n + 1]);
     return 1;
   }
   if (dv < du - dv && dv < CY_NEAR_HOPF * c->d_max) {
@@ -257,6 +271,7 @@ static shm_status cy_between(void *vc, const double *u0, int mx, char *why1, siz
   (void)why1;
   (void)len;
   (void)err;
+  ((cy_ctx *)vc)->end_next = 0; /* the first direction's end at a Hopf point */
   cy_reference(vc, u0, NULL);
   return SHM_OK;
 }
@@ -463,6 +478,10 @@ shm_status shm_cont_cycles_from_orbit(const shm_params *ps, size_t ip, double lo
   double scale[NMAX + 2];
   pal_problem pb;
   cy_problem(&c, T, cont_param_scale(opt->param_scale, lo, hi), lo, hi, block, scale, &pb);
+  /* The branch ends where its cycles shrink onto the equilibrium (a Hopf
+   * point), as a branch from a Hopf point does (the model's equilibrium, or
+   * the origin where it gives none: c.x_eq is zeroed). */
+  pb.end_between = cy_end_between;
   cy_reference(&c, u0, NULL);
   shm_error e2;
   st = pal_correct_natural(&pb, opt, u0, mu0, &e2);

@@ -23,6 +23,7 @@
 #include "progress.h"
 #include "shimmy/df.h"
 #include "shimmy/model.h"
+#include "shimmy/settle.h"
 #include "shimmy/study_continue.h"
 
 #define MAX_BRANCHES SHM_CONTINUE_MAX_BRANCHES
@@ -40,6 +41,7 @@ shm_continue_options shm_continue_options_default(void) {
   o.curves = SHM_CONTINUE_HOPF_CURVES;
   o.cycles = 1;
   o.start_df = 0;
+  o.seek = 1;
   shm_cont_options_default(&o.cont);
   o.cont.ds = 1.0;
   o.cont.ds_max = 5.0;
@@ -150,6 +152,35 @@ static int on_curve(const run_t *c, shm_branch_kind kind, double mu, double mu2)
 
 /* ---- stages of branches from special points --------------------------------- */
 
+/* Whether a cycle branch kept already ends at the Hopf point `hb` of the
+ * equilibria: one of its ends is a small cycle (amplitude of the first
+ * amplitude variable below NEAR_HOPF of the branch's largest) within
+ * NEAR_HOPF_PARAM of the range of the parameter and 5 % of the frequency
+ * from the Hopf point. The branch from hb would trace that family back:
+ * the cycles between two Hopf points are one branch. */
+#define NEAR_HOPF 0.1
+#define NEAR_HOPF_PARAM 0.02
+static int ends_at_hopf(const run_t *c, const shm_cont_point *hb) {
+  const size_t var = c->r->amp_var[0];
+  for (size_t b = 0; b < c->r->n_branches; b++) {
+    const shm_branch *br = &c->r->branch[b];
+    if (br->kind != SHM_BRANCH_CYCLES || br->n < 2)
+      continue;
+    double amax = 0.0;
+    for (size_t k = 0; k < br->n; k++)
+      amax = fmax(amax, shm_branch_amplitude(br, k, var));
+    const size_t ends[2] = {0, br->n - 1};
+    for (int e = 0; e < 2; e++) {
+      const shm_cont_point *pt = &br->pt[ends[e]];
+      if (shm_branch_amplitude(br, ends[e], var) < NEAR_HOPF * amax &&
+          fabs(pt->param - hb->param) <= NEAR_HOPF_PARAM * (c->o->hi - c->o->lo) &&
+          fabs(pt->omega - hb->omega) <= 0.05 * hb->omega && pt->param != hb->param)
+        return 1;
+    }
+  }
+  return 0;
+}
+
 /* One branch to compute from point k of branch b. */
 typedef struct {
   size_t b, k;
@@ -233,6 +264,8 @@ static size_t stage(run_t *c, shm_branch_kind kind, shm_branch_kind from_kind,
     const double mu = from->pt[t[i].k].param, mud = shm_param_to_display(m, c->ip, mu);
     if (kind != SHM_BRANCH_CYCLES && on_curve(c, kind, mu, mu2))
       continue; /* on a curve from an earlier start */
+    if (kind == SHM_BRANCH_CYCLES && ends_at_hopf(c, &from->pt[t[i].k]))
+      continue; /* the far end of a branch from an earlier Hopf point */
     const int full = kind == SHM_BRANCH_LP_CURVE
                          ? !room_for(c, "the fold of cycles at %s = %.10g", pn, mud)
                          : !room_for(c, "the %s from the Hopf point at %s = %.10g", what, pn, mud);
@@ -258,30 +291,64 @@ static size_t stage(run_t *c, shm_branch_kind kind, shm_branch_kind from_kind,
   return kept;
 }
 
-/* start_df: the cycles the harmonic balance predicts at ps's value of the
- * parameter, each converged by shooting from the predicted motion (phase:
- * the first state at cos(pi/4) of its amplitude, away from its turning
- * points) and continued both ways; cycles already on a branch are skipped.
- * Returns how many branches were kept. */
-static size_t cycles_from_df(run_t *c) {
+/* The cycle branch through the converged orbit orb at mu0, unless a cycle
+ * branch kept already passes through it (on_branch on the first amplitude
+ * variable): continued both ways and kept, with `what` naming its start in
+ * the messages ("the describing function's cycle 1 at V = 30 m/s"). Returns
+ * 1 if a branch was kept. */
+static int branch_through(run_t *c, const shm_orbit *orb, double mu0, const char *what) {
+  const shm_continue_options *o = c->o;
+  int known = 0;
+  for (size_t b = 0; b < c->r->n_branches; b++)
+    known |= c->r->branch[b].kind == SHM_BRANCH_CYCLES &&
+             on_branch(&c->r->branch[b], 0, mu0, shm_orbit_amplitude(orb, 0));
+  if (known || !room_for(c, "the cycle branch from %s", what))
+    return 0;
+  shm_branch br;
+  shm_branch_init(&br);
+  shm_error err;
+  shm_status st = shm_cont_cycles_from_orbit(c->ps, c->ip, o->lo, o->hi, orb->x0, orb->T,
+                                             mu0, &o->cont, &br, &err);
+  if (st == SHM_OK && br.n < 2)
+    st = shm_error_set(&err, SHM_ENOCONV, "no step from the start: %s", br.stop_reason);
+  if (st != SHM_OK) {
+    note_failure(c, "cycle branch from %s (shot: period %g s): %s", what, orb->T, err.msg);
+    shm_branch_free(&br);
+    return 0;
+  }
+  keep(c, &br, NO_ORIGIN, NO_ORIGIN);
+  return 1;
+}
+
+/* The cycles the harmonic balance predicts at mu0, each converged by
+ * shooting from the predicted motion (phase: the first state at cos(pi/4)
+ * of its amplitude, away from its turning points) and continued both ways
+ * (branch_through). quiet (the automatic starts): a prediction that
+ * shooting does not converge, or none at all, is no failure (the
+ * describing function is an approximation; the other starts may still find
+ * the family). Returns how many branches were kept. */
+static size_t cycles_from_df(run_t *c, double mu0, int quiet) {
   const shm_model *m = c->m;
   const shm_continue_options *o = c->o;
-  const double mu0 = c->ps->value[c->ip];
   const char *pn = m->params[c->ip].name, *pu = m->params[c->ip].unit;
   const double mud = shm_param_to_display(m, c->ip, mu0);
+  double p[SHM_MAX_PARAMS];
+  shm_params_eval(c->ps, 1, &c->ip, &mu0, p);
   shm_hb_cycle cyc[8];
   size_t nc = 0, done = 0;
   shm_error err;
-  shm_status st = shm_hb_solve(m, c->ps->value, NULL, cyc, 8, &nc, &err);
+  shm_status st = shm_hb_solve(m, p, NULL, cyc, 8, &nc, &err);
   if (st != SHM_OK) {
-    note_failure(c, "cycle branches from the describing function at %s = %g %s: %s", pn, mud,
-                 pu, err.msg);
+    if (!quiet)
+      note_failure(c, "cycle branches from the describing function at %s = %g %s: %s", pn, mud,
+                   pu, err.msg);
     return 0;
   }
   if (nc == 0) {
-    note_failure(c,
-                 "cycle branches from the describing function: it predicts no limit cycle at "
-                 "%s = %g %s", pn, mud, pu);
+    if (!quiet)
+      note_failure(c,
+                   "cycle branches from the describing function: it predicts no limit cycle at "
+                   "%s = %g %s", pn, mud, pu);
     return 0;
   }
   shm_orbit *orb = malloc(sizeof *orb);
@@ -292,34 +359,89 @@ static size_t cycles_from_df(run_t *c) {
   for (size_t i = 0; i < nc && !stop_now(c); i++) {
     double x[SHM_ORBIT_MAX_STATES];
     shm_hb_cycle_state(&cyc[i], M_PI / 4 - cyc[i].state_phase[0], x);
-    st = shm_orbit_shoot(m, c->ps->value, x, 2 * M_PI / cyc[i].omega, &o->cont.orbit, orb, &err);
+    st = shm_orbit_shoot(m, p, x, 2 * M_PI / cyc[i].omega, &o->cont.orbit, orb, &err);
     if (st != SHM_OK) {
-      note_failure(c, "cycle branch from the describing function's cycle %zu at %s = %g %s "
-                          "(%s amplitude %g %s): shooting from it failed: %s", i + 1, pn, mud, pu,
-                   m->nonlin[0].input, cyc[i].amplitude, m->nonlin[0].input_unit, err.msg);
+      if (!quiet)
+        note_failure(c, "cycle branch from the describing function's cycle %zu at %s = %g %s "
+                            "(%s amplitude %g %s): shooting from it failed: %s", i + 1, pn, mud,
+                     pu, m->nonlin[0].input, cyc[i].amplitude, m->nonlin[0].input_unit, err.msg);
       continue;
     }
-    int known = 0;
-    for (size_t b = 0; b < c->r->n_branches; b++)
-      known |= c->r->branch[b].kind == SHM_BRANCH_CYCLES &&
-               on_branch(&c->r->branch[b], 0, mu0, shm_orbit_amplitude(orb, 0));
-    if (known || !room_for(c, "the cycle branch from the describing function's cycle %zu at "
-                              "%s = %g %s", i + 1, pn, mud, pu))
-      continue;
-    shm_branch br;
-    shm_branch_init(&br);
-    st = shm_cont_cycles_from_orbit(c->ps, c->ip, o->lo, o->hi, orb->x0, orb->T, mu0, &o->cont,
-                                    &br, &err);
-    if (st != SHM_OK) {
-      note_failure(c, "cycle branch from the describing function's cycle %zu at %s = %g %s "
-                          "(shot: period %g s): %s", i + 1, pn, mud, pu, orb->T, err.msg);
-      shm_branch_free(&br);
-      continue;
-    }
-    keep(c, &br, NO_ORIGIN, NO_ORIGIN);
-    done++;
+    char what[200];
+    snprintf(what, sizeof what, "the describing function's cycle %zu at %s = %g %s", i + 1, pn,
+             mud, pu);
+    done += (size_t)branch_through(c, orb, mu0, what);
   }
   free(orb);
+  return done;
+}
+
+/* Simulation: at mu0 (an end of the range), the motion from the
+ * equilibrium (point k of the equilibrium branch) disturbed by `offset` on
+ * the section state (the torsion angle, else the first state; 0.01 and 1 of
+ * its unit, as limit-cycle's small and large disturbances), integrated up
+ * to SEED_T_MAX; where it has not decayed, its last state and period are
+ * shot to the cycle and continued (branch_through). A slowly attracting
+ * cycle need not have settled: shooting finishes it. Returns 1 if a branch
+ * was kept. */
+#define SEED_T_MAX 30.0
+static int cycle_from_simulation(run_t *c, size_t k, double offset, const char *size) {
+  const shm_model *m = c->m;
+  const shm_continue_options *o = c->o;
+  const shm_branch *eq = &c->r->branch[0];
+  double mu0 = eq->pt[k].param, p[SHM_MAX_PARAMS], x0[SHM_ORBIT_MAX_STATES];
+  shm_params_eval(c->ps, 1, &c->ip, &mu0, p);
+  const size_t n = m->n_states;
+  if (n > SHM_SETTLE_MAX_STATES || n > SHM_ORBIT_MAX_STATES)
+    return 0;
+  memcpy(x0, eq->x + k * eq->n_states, n * sizeof *x0);
+  shm_settle_options so;
+  shm_settle_options_default(m, &so);
+  so.t_max = SEED_T_MAX;
+  so.settle_tol = 1e-6;
+  x0[so.section_state] += offset;
+  shm_settle_result res;
+  shm_error err;
+  if (shm_settle(m, p, o->cont.orbit.method, &o->cont.orbit.ode, &so, x0, &res, &err) != SHM_OK ||
+      res.outcome == SHM_SETTLE_DECAYED || !(res.period > 0))
+    return 0;
+  shm_orbit *orb = malloc(sizeof *orb);
+  if (!orb)
+    return 0;
+  int kept = 0;
+  if (shm_orbit_shoot(m, p, res.x_final, res.period, &o->cont.orbit, orb, &err) == SHM_OK) {
+    char what[200];
+    snprintf(what, sizeof what, "the cycle settled by simulation from a %s disturbance at %s = "
+             "%g %s", size, m->params[c->ip].name, shm_param_to_display(m, c->ip, mu0),
+             m->params[c->ip].unit);
+    kept = branch_through(c, orb, mu0, what);
+  }
+  free(orb);
+  return kept;
+}
+
+/* The automatic starts after the Hopf points' branches (one parameter,
+ * o->seek): the describing function's cycles at ps's value of the
+ * parameter (if in range) and at both ends of the range, then the cycles
+ * settled by simulation at both ends from a small and a large disturbance;
+ * each start on a branch found already is skipped. Returns how many
+ * branches were kept. */
+static size_t cycles_from_seeds(run_t *c) {
+  const shm_branch *eq = &c->r->branch[0];
+  const double mu = c->ps->value[c->ip];
+  size_t done = 0;
+  if (mu > c->o->lo && mu < c->o->hi && !stop_now(c))
+    done += cycles_from_df(c, mu, 1);
+  if (eq->n == 0)
+    return done;
+  const size_t ends[2] = {0, eq->n - 1};
+  for (int e = 0; e < 2 && !stop_now(c); e++)
+    done += cycles_from_df(c, eq->pt[ends[e]].param, 1);
+  for (int e = 0; e < 2 && !stop_now(c); e++) {
+    done += (size_t)cycle_from_simulation(c, ends[e], 0.01, "small");
+    if (!stop_now(c))
+      done += (size_t)cycle_from_simulation(c, ends[e], 1.0, "large");
+  }
   return done;
 }
 
@@ -600,7 +722,8 @@ shm_status shm_continue_run(const shm_params *ps, const shm_continue_options *o,
   size_t n_hopf = 0;
   for (size_t k = 0; k < r->branch[0].n; k++)
     n_hopf += r->branch[0].pt[k].type == SHM_PT_HB;
-  if (n_hopf == 0 && need_branches && !o->start_df) {
+  const int seek = !two && o->cycles && !o->start_df && o->seek;
+  if (n_hopf == 0 && need_branches && !o->start_df && !seek) {
     st = no_hopf(&c, err);
     shm_continue_free(r);
     return st;
@@ -611,9 +734,11 @@ shm_status shm_continue_run(const shm_params *ps, const shm_continue_options *o,
     shm_progress_step(&c.pr, 1);
   }
   if (want_cycles && !shm_progress_cancelled(&c.pr)) {
-    const size_t k = o->start_df ? cycles_from_df(&c)
-                                 : stage(&c, SHM_BRANCH_CYCLES, SHM_BRANCH_EQUILIBRIA,
-                                         SHM_PT_HB, &n_starts);
+    size_t k = o->start_df ? cycles_from_df(&c, ps->value[c.ip], 0)
+                           : stage(&c, SHM_BRANCH_CYCLES, SHM_BRANCH_EQUILIBRIA, SHM_PT_HB,
+                                   &n_starts);
+    if (seek)
+      k += cycles_from_seeds(&c);
     if (!two) /* with param2 the cycles only feed the LP curves */
       n_done += k;
     shm_progress_step(&c.pr, 1);
@@ -633,7 +758,13 @@ shm_status shm_continue_run(const shm_params *ps, const shm_continue_options *o,
     return st;
   }
   if (need_branches && n_done == 0) {
-    st = nothing_computed(&c, err);
+    if (seek && n_hopf == 0) {
+      st = no_hopf(&c, err);
+      shm_error e = *err;
+      st = shm_error_set(err, st, "%s; nor did the describing function or simulation at the "
+                         "range's ends find a cycle", e.msg);
+    } else
+      st = nothing_computed(&c, err);
     shm_continue_free(r);
     return st;
   }

@@ -103,6 +103,49 @@ assert abs(float(uz[0]["omega"]) / 73.51 - 1) < 1e-3, uz[0]["omega"]
 assert uz[0]["stable"] == "1" and cyc[-1]["type"] == "EP" and float(cyc[-1]["Fz"]) == 200000
 PY
 
+# Every cycle family in the range (gear5d at Fz = 1.8e5, V 1 to 300 m/s): the torsional family
+# between the two subcritical Hopf points (11.95, 61.43 m/s) and the lateral family, stable at
+# both ends and born at no Hopf point in the range. The plain command must find every family,
+# fold and torus point that continuations started from the describing function's cycles at
+# V = 30 (the torsional) and V = 150 (the lateral) find - another start, shot to the cycle -
+# and give the torsional family as one branch from one Hopf point to the other.
+expect_status 0 "gear5d every family" -- "$SHIMMY" continue --model gear5d --set Fz=180000 \
+  --param V=1:300 --out "$TMP/all.csv"
+for v in 30 150; do
+  expect_status 0 "gear5d --start-df at $v" -- "$SHIMMY" continue --model gear5d --set Fz=180000 \
+    --set V=$v --param V=1:300 --start-df --out "$TMP/df$v.csv"
+done
+expect_status 0 "gear5d --hopf-only" -- "$SHIMMY" continue --model gear5d --set Fz=180000 \
+  --param V=1:300 --hopf-only --out "$TMP/hopf.csv"
+python3 - "$TMP/all.csv" "$TMP/df30.csv" "$TMP/df150.csv" "$TMP/hopf.csv" <<'PY' && ok || bad "gear5d: every family"
+import sys
+def load(f):
+    rows = [l.strip().split(",") for l in open(f) if not l.startswith("#")]
+    return [dict(zip(rows[0], x)) for x in rows[1:]]
+def labels(rows, types=("LP", "NS", "PD", "BP")):
+    return sorted((x["type"], float(x["V"]), float(x["psi_amp"])) for x in rows
+                  if x["kind"] == "cycle" and x["type"] in types)
+def contains(have, want):
+    return all(any(t == u and abs(v - w) < 1e-6 * w and abs(a - b) < 1e-6 * b
+                   for u, w, b in have) for t, v, a in want)
+every, df30, df150, hopf = (load(f) for f in sys.argv[1:])
+got = labels(every)
+want = labels(df30) + labels(df150)
+assert len(labels(df30)) == 4 and len(labels(df150)) == 2, (labels(df30), labels(df150))
+assert contains(got, want) and len(got) == len(want), (got, want)
+# the torsional family is one branch, from the Hopf point at 11.95 to the one at 61.43
+hb = sorted(float(x["V"]) for x in every if x["kind"] == "equilibrium" and x["type"] == "HB")
+starts = [x for x in every if x["kind"] == "cycle" and x["type"] == "HB"]
+assert len(hb) == 2 and len(starts) == 1 and float(starts[0]["V"]) == hb[0], (hb, starts)
+tors = [x for x in every if x["branch"] == starts[0]["branch"]]
+assert abs(float(tors[-1]["V"]) - hb[1]) < 0.5, tors[-1]
+assert len({x["branch"] for x in every if x["kind"] == "cycle"}) == 2
+# from the Hopf points alone the lateral family's torus points are missing
+assert not contains(labels(hopf), labels(df150))
+PY
+expect_error "--hopf-only chooses the starts" "--hopf-only with --start-df" -- "$SHIMMY" continue \
+  --param V=5:150 --hopf-only --start-df
+
 # Folds of cycles in two parameters (gear5d, Fz = 1.8e5: subcritical Hopf points, folds near
 # 10.6 and 67.9 m/s). Each LP curve's end at Fz = 179500 must be the fold that a one-parameter
 # run at Fz = 179500 locates (an independent route: the LP test of the cycle branch).

@@ -84,8 +84,31 @@ assert lcs["small"]["psi_dot_end"] == "0" and lcs["large"]["bistable"] == "1"
 assert abs(float(lcs["large"]["psi_amp"]) - uz["1"]) < 1e-5 * uz["1"]    # simulation vs shooting
 PY
 
-# Without --start-df the cycles cannot start at the frictionless Hopf point.
-expect_status 1 "continue from Hopf with friction" -- "$SHIMMY" continue --param V=15:80 --set Md=10
+# Without --start-df the cycles cannot start at the frictionless Hopf point (its failure is
+# reported), but the plain command starts them from the describing function by itself: the
+# same branch as --start-df's (its LP and the amplitudes at V = 50), with no option.
+expect_status 0 "continue with friction, no option" -- "$SHIMMY" continue --param V=15:80 \
+  --set Md=10 --uz 50 --out "$TMP/cp.csv"
+grep -q "warning: continue: cycle branch from the Hopf point at V = 20.51.*switching surface" \
+  "$TMP/stderr" && ok || bad "friction: the Hopf branch's failure: $(cat "$TMP/stderr")"
+python3 - "$TMP/cp.csv" "$TMP/c.csv" <<'PY' && ok || bad "friction: plain continue = --start-df"
+import sys
+def cycles(path):
+    rows = [l.strip().split(",") for l in open(path) if not l.startswith("#")]
+    return [dict(zip(rows[0], r)) for r in rows[1:] if r[1] == "cycle"]
+plain, df = cycles(sys.argv[1]), cycles(sys.argv[2])
+assert len({r["branch"] for r in plain}) == 1, "one cycle branch"
+for t in ("LP", "UZ"):
+    a = sorted((float(r["V"]), float(r["psi_amp"])) for r in plain if r["type"] == t)
+    b = sorted((float(r["V"]), float(r["psi_amp"])) for r in df if r["type"] == t)
+    assert len(a) == len(b) > 0, (t, a, b)
+    for (va, pa), (vb, pb) in zip(a, b):
+        assert abs(va - vb) < 1e-6 * vb and abs(pa - pb) < 1e-6 * pb, (t, a, b)
+PY
+expect_status 1 "continue --hopf-only with friction" -- "$SHIMMY" continue --param V=15:80 \
+  --set Md=10 --hopf-only
+grep -q "no cycle branch could be computed: cycle branch from the Hopf point" "$TMP/stderr" \
+  && ok || bad "--hopf-only: the reason: $(cat "$TMP/stderr")"
 expect_error "--start-df continues cycles in one parameter" "start-df with --no-cycles" -- \
   "$SHIMMY" continue --param V=15:80 --set Md=10 --start-df --no-cycles
 expect_error "must lie in the --param range" "start-df outside the range" -- \
