@@ -625,7 +625,7 @@ static shm_status nothing_computed(run_t *c, shm_error *err) {
  * own step settings may be why: a branch that stopped short of the range
  * (--max-points, a step the corrector could not take) or that jumped over a
  * change of stability without locating it says so, not "stable throughout". */
-static shm_status no_hopf(run_t *c, shm_error *err) {
+static shm_status no_hopf(run_t *c, int *steps_at_fault, shm_error *err) {
   const shm_model *m = c->m;
   const shm_branch *eq = &c->r->branch[0];
   const size_t ip = c->ip;
@@ -645,6 +645,7 @@ static shm_status no_hopf(run_t *c, shm_error *err) {
   const double lo = shm_param_to_display(m, ip, c->o->lo), hi = shm_param_to_display(m, ip, c->o->hi);
   const double tol = 1e-9 * (c->o->hi - c->o->lo);
   const char *what = c->o->has_param2 ? " or Hopf curve" : "";
+  *steps_at_fault = 1;
   if (eq->n == 0 || pmin > c->o->lo + tol || pmax < c->o->hi - tol)
     return shm_error_set(err, SHM_ENOTFOUND,
                          "no Hopf point found, but the equilibrium branch covers only %s from "
@@ -662,6 +663,7 @@ static shm_status no_hopf(run_t *c, shm_error *err) {
                          "orbit%s to continue",
                          name, shm_param_to_display(m, ip, cross_a),
                          shm_param_to_display(m, ip, cross_b), unit, what);
+  *steps_at_fault = 0;
   return shm_error_set(err, SHM_ENOTFOUND,
                        "no Hopf point for %s in [%g, %g] %s (max Re(lambda) of the equilibrium "
                        "from %.6g to %.6g 1/s, %s): no periodic orbit%s to continue",
@@ -723,10 +725,19 @@ shm_status shm_continue_run(const shm_params *ps, const shm_continue_options *o,
   for (size_t k = 0; k < r->branch[0].n; k++)
     n_hopf += r->branch[0].pt[k].type == SHM_PT_HB;
   const int seek = !two && o->cycles && !o->start_df && o->seek;
-  if (n_hopf == 0 && need_branches && !o->start_df && !seek) {
-    st = no_hopf(&c, err);
-    shm_continue_free(r);
-    return st;
+  /* No Hopf point: the automatic starts may still find cycles, unless the
+   * equilibrium branch's steps are at fault (it stopped short, or jumped
+   * over a change of stability): that is said first. */
+  int steps_at_fault = 0;
+  if (n_hopf == 0 && need_branches && !o->start_df) {
+    shm_error e;
+    st = no_hopf(&c, &steps_at_fault, &e);
+    if (!seek || steps_at_fault) {
+      if (err)
+        *err = e;
+      shm_continue_free(r);
+      return st;
+    }
   }
   size_t n_done = 0, n_starts;
   if (hopf_curves && !shm_progress_cancelled(&c.pr)) {
@@ -759,7 +770,7 @@ shm_status shm_continue_run(const shm_params *ps, const shm_continue_options *o,
   }
   if (need_branches && n_done == 0) {
     if (seek && n_hopf == 0) {
-      st = no_hopf(&c, err);
+      st = no_hopf(&c, &steps_at_fault, err);
       shm_error e = *err;
       st = shm_error_set(err, st, "%s; nor did the describing function or simulation at the "
                          "range's ends find a cycle", e.msg);
