@@ -67,6 +67,12 @@ shm_status shm_param_check_value(const shm_model *model, size_t i, double value,
 double shm_param_to_si(const shm_model *model, size_t i, double display);
 double shm_param_to_display(const shm_model *model, size_t i, double si);
 
+/* Parameter i of ps in display units, as a table shows it: a derived value
+ * the user did not set rounded to 15 significant digits, so that the float
+ * noise of its formula does not show (kappa = -0.15 a^2 cFa Fz at Fz = 32400
+ * is -972, not -971.9999999999998); any other value as stored. */
+double shm_params_display(const shm_params *ps, size_t i);
+
 /* The known parameter name closest to `name` (edit distance), or NULL. */
 const char *shm_params_suggest(const shm_model *model, const char *name);
 

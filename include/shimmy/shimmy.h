@@ -78,6 +78,7 @@
 #include "shimmy/ode.h"
 #include "shimmy/orbit.h"
 #include "shimmy/params.h"
+#include "shimmy/plausible.h"
 #include "shimmy/plot.h"
 #include "shimmy/settle.h"
 #include "shimmy/simulate.h"

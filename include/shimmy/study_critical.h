@@ -131,6 +131,10 @@ typedef struct {
   shm_status *status;
   char **message;
   size_t n_failed;
+  /* at a value without crossings: the eigenvalues with Re > 0 at the
+   * middle of the range (the same throughout it), and how many of them are
+   * real; 0 where there are crossings */
+  size_t *n_unstable_throughout, *n_real_unstable_throughout;
   /* require-stable */
   size_t require_param;
   double require_lo, require_hi;

@@ -265,6 +265,10 @@ int cli_load_params(const cli_common *common, shm_params **out) {
     cli_error(CLI_USAGE, "%s", err.msg); /* any parameter problem is bad input */
     return CLI_USAGE;
   }
+  shm_plausibility pl;
+  shm_params_plausibility(ps, &pl);
+  for (size_t i = 0; i < pl.n; i++)
+    fprintf(stderr, "shimmy: warning: %s\n", pl.text[i]);
   *out = ps;
   return CLI_OK;
 }

@@ -9,6 +9,18 @@ static double disp(const shm_model *m, size_t i, double si) {
   return shm_param_to_display(m, i, si);
 }
 
+/* What a range without crossings means at value i: stable throughout, or
+ * unstable throughout, and by which kind of root. */
+static void no_crossing_text(const shm_critical_result *r, size_t i, char *buf, size_t n) {
+  const size_t nu = r->n_unstable_throughout[i], nr = r->n_real_unstable_throughout[i];
+  if (nu == 0)
+    snprintf(buf, n, "no crossing in the range: stable throughout the range");
+  else
+    snprintf(buf, n, "no crossing in the range: unstable throughout the range (%s%s)",
+             nr ? (nr == 1 ? "a real root" : "real roots") : (nu == 2 ? "a complex pair" : "complex pairs"),
+             nr && nu > nr ? " and a complex pair" : "");
+}
+
 static void write_crossings(shm_csv *csv, const shm_critical_result *r, const shm_params *ps,
                             const char *const *notes, size_t n_notes) {
   const shm_model *m = ps->model;
@@ -49,9 +61,12 @@ static void write_crossings(shm_csv *csv, const shm_critical_result *r, const sh
         shm_csv_comment(csv, "failed: %s", msg);
       continue;
     }
-    if (sw && r->first[i] == r->first[i + 1])
-      shm_csv_comment(csv, "%s = %.10g: no crossing in the range", m->params[sp].name,
-                      disp(m, sp, r->sweep.value[i]));
+    if (sw && r->first[i] == r->first[i + 1]) {
+      char why[200];
+      no_crossing_text(r, i, why, sizeof why);
+      shm_csv_comment(csv, "%s = %.10g: %s", m->params[sp].name, disp(m, sp, r->sweep.value[i]),
+                      why);
+    }
     for (size_t j = r->first[i]; j < r->first[i + 1]; j++) {
       const shm_crossing *c = &r->crossing[j];
       if (sw)
@@ -65,8 +80,11 @@ static void write_crossings(shm_csv *csv, const shm_critical_result *r, const sh
       shm_csv_end_row(csv);
     }
   }
-  if (!sw && r->status[0] == SHM_OK && r->n_crossings == 0)
-    shm_csv_comment(csv, "no crossing in the range: the stability does not change");
+  if (!sw && r->status[0] == SHM_OK && r->n_crossings == 0) {
+    char why[200];
+    no_crossing_text(r, 0, why, sizeof why);
+    shm_csv_comment(csv, "%s", why);
+  }
 }
 
 static void end_fields(shm_csv *csv, const shm_model *m, size_t pp, size_t qp, int iv,

@@ -1,5 +1,6 @@
 /* csv.c: CSV writer with provenance and atomic commit. */
 #include "shimmy/csv.h"
+#include "shimmy/plausible.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -369,12 +370,16 @@ void shm_csv_provenance(shm_csv *csv, const char *command, const shm_params *ps,
   shm_csv_comment(csv, "model: %s", m->name);
   for (size_t i = 0; i < m->n_params; i++) {
     char num[32];
-    shm_format_double(num, sizeof num, shm_param_to_display(m, i, ps->value[i]));
+    shm_format_double(num, sizeof num, shm_params_display(ps, i));
     shm_csv_comment(csv, "param %s = %s %s (%s)", m->params[i].name, num, m->params[i].unit,
                     ps->source[i]);
   }
   if (settings && *settings)
     shm_csv_comment(csv, "settings: %s", settings);
+  shm_plausibility pl;
+  shm_params_plausibility(ps, &pl);
+  for (size_t i = 0; i < pl.n; i++)
+    shm_csv_comment(csv, "warning: %s", pl.text[i]);
 }
 
 static void sep(shm_csv *csv) {

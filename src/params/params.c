@@ -115,6 +115,15 @@ double shm_param_to_display(const shm_model *model, size_t i, double si) {
   return si / model->params[i].to_si;
 }
 
+double shm_params_display(const shm_params *ps, size_t i) {
+  const double v = shm_param_to_display(ps->model, i, ps->value[i]);
+  if (ps->given[i] || !(ps->model->params[i].flags & SHM_PARAM_DERIVED) || !isfinite(v))
+    return v;
+  char buf[40];
+  snprintf(buf, sizeof buf, "%.15g", v);
+  return strtod(buf, NULL);
+}
+
 /* Levenshtein distance, case-insensitive, for names up to 63 characters. */
 static size_t edit_distance(const char *a, const char *b) {
   size_t la = strlen(a), lb = strlen(b);

@@ -9,6 +9,7 @@
 
 #include "progress.h"
 #include "si_value.h"
+#include "shimmy/linear.h"
 #include "shimmy/study_critical.h"
 
 shm_critical_options shm_critical_options_default(void) {
@@ -34,6 +35,7 @@ void shm_critical_free(shm_critical_result *r) {
       free(r->message[i]);
   free(r->message);
   free(r->status);
+  free(r->n_unstable_throughout);
   free(r->first);
   free(r->crossing);
   free(r->interval);
@@ -176,6 +178,29 @@ static char *copy_text(const char *s) {
   return c;
 }
 
+/* The eigenvalues with Re > 0 (and the real ones of them) at the middle of
+ * the range, with the swept parameter (if any) at fsi. */
+static void count_unstable(const shm_params *ps, const shm_critical_result *r, size_t fixed,
+                           double fsi, size_t *n_unstable, size_t *n_real) {
+  const shm_model *m = ps->model;
+  const size_t n = m->n_states;
+  double *p = malloc((m->n_params + 2 * n) * sizeof *p);
+  if (!p)
+    return;
+  double *re = p + m->n_params, *im = re + n;
+  const size_t idx[2] = {r->param, fixed};
+  const double si[2] = {0.5 * (r->lo + r->hi), fsi};
+  shm_params_eval(ps, r->has_sweep ? 2 : 1, idx, si, p);
+  shm_error e;
+  if (shm_linear_eig(m, p, re, im, &e) == SHM_OK)
+    for (size_t j = 0; j < n; j++)
+      if (re[j] > 0.0) {
+        ++*n_unstable;
+        *n_real += im[j] == 0.0;
+      }
+  free(p);
+}
+
 static shm_status run_crossings(const shm_params *ps, const shm_critical_options *o,
                                 shm_critical_result *r, shm_error *err) {
   const size_t nv = r->has_sweep ? r->sweep.n : 1;
@@ -185,7 +210,8 @@ static shm_status run_crossings(const shm_params *ps, const shm_critical_options
   r->status = calloc(nv, sizeof *r->status);
   r->message = calloc(nv, sizeof *r->message);
   r->first = calloc(nv + 1, sizeof *r->first);
-  if (!cr || !ncr || !r->status || !r->message || !r->first) {
+  r->n_unstable_throughout = calloc(2 * nv, sizeof *r->n_unstable_throughout);
+  if (!cr || !ncr || !r->status || !r->message || !r->first || !r->n_unstable_throughout) {
     free(cr);
     free(ncr);
     return shm_error_set(err, SHM_ENOMEM, "critical: out of memory");
@@ -204,8 +230,12 @@ static shm_status run_crossings(const shm_params *ps, const shm_critical_options
                                       &fsi, r->n_scan, &cr[i], &ncr[i], &e);
     if (r->status[i] != SHM_OK)
       r->message[i] = copy_text(e.msg);
+    else if (ncr[i] == 0)
+      count_unstable(ps, r, fixed, fsi, &r->n_unstable_throughout[i],
+                     &r->n_unstable_throughout[nv + (size_t)i]);
     shm_progress_step(&pr, 1);
   }
+  r->n_real_unstable_throughout = r->n_unstable_throughout + nv;
   shm_status st = shm_progress_end(&pr, err);
   size_t total = 0;
   for (size_t i = 0; i < nv; i++) {
