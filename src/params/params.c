@@ -168,6 +168,27 @@ shm_status shm_params_lookup(const shm_model *model, const char *name, const cha
     *index = (size_t)i;
     return SHM_OK;
   }
+  /* the same quantity under another model's name (c on gear5d: c_psi) */
+  for (size_t k = 0; k < shm_model_count(); k++) {
+    const shm_model *o = shm_model_at(k);
+    for (size_t r = 0; o != model && r < o->n_roles; r++) {
+      const shm_role_binding *ob = &o->roles[r], *b = shm_model_role_binding(model, ob->role);
+      if (shm_role_kind_of(ob->role) != SHM_ROLE_KIND_PARAM || strcmp(ob->name, name) != 0 ||
+          !b)
+        continue;
+      if (b->sign == ob->sign)
+        return shm_error_set(err, SHM_EUNKNOWN,
+                             "%s: model '%s' has no parameter '%s' (did you mean '%s', its %s, "
+                             "which model '%s' calls %s?)",
+                             what, model->name, name, b->name, shm_role_label(ob->role),
+                             o->name, name);
+      return shm_error_set(err, SHM_EUNKNOWN,
+                           "%s: model '%s' has no parameter '%s' (did you mean '%s', its %s? "
+                           "model '%s' writes it %s = -%s: %s with the opposite sign)",
+                           what, model->name, name, b->name, shm_role_label(ob->role), o->name,
+                           name, b->name, b->name);
+    }
+  }
   const char *s = shm_params_suggest(model, name);
   if (s)
     return shm_error_set(err, SHM_EUNKNOWN,

@@ -139,7 +139,7 @@ void sec_parameters(rep_ctx *r) {
     fputs("</code></td><td>", f);
     html_text(f, pi->symbol);
     fputs("</td><td class=\"n\">", f);
-    html_textf(f, "%.10g", shm_param_to_display(r->m, i, r->ps->value[i]));
+    html_textf(f, "%.10g", shm_params_display(r->ps, i));
     fputs("</td><td>", f);
     html_text(f, pi->unit);
     fputs("</td><td><code>", f);
@@ -149,6 +149,13 @@ void sec_parameters(rep_ctx *r) {
     fputs("</td></tr>\n", f);
   }
   fputs("</table>\n", f);
+  shm_plausibility pl;
+  shm_params_plausibility(r->ps, &pl);
+  for (size_t i = 0; i < pl.n; i++) {
+    char text[SHM_PLAUSIBLE_TEXT + 16];
+    snprintf(text, sizeof text, "Warning: %s.", pl.text[i]);
+    html_note(f, "bad", text);
+  }
   if (!failed)
     rep_data(r, "parameters", NULL);
 }
