@@ -101,6 +101,29 @@ static int parse_plot_vars(const shm_model *m, const cli_args *args, size_t *col
   return CLI_OK;
 }
 
+/* Without --init, a start at an equilibrium would not move: start from the
+ * small disturbance of limit-cycle instead (0.01 on the torsion angle, or
+ * on the first state of a model without that role), said in a note. */
+static void disturb_rest(const shm_model *m, const double *p, const cli_args *args, double *x0,
+                         char *note, size_t note_len) {
+  note[0] = '\0';
+  if (cli_get(args, "init") || m->n_states > 64)
+    return;
+  double dx[64];
+  if (shm_model_rhs_at(m, 0.0, x0, p, dx) != 0)
+    return;
+  for (size_t i = 0; i < m->n_states; i++)
+    if (fabs(dx[i]) > 1e-12 * (1.0 + fabs(x0[i])))
+      return;
+  const long r = shm_model_role(m, SHM_ROLE_TORSION_ANGLE);
+  const size_t k = r >= 0 ? (size_t)r : 0;
+  x0[k] += 0.01;
+  snprintf(note, note_len, "no --init: the start is an equilibrium, where nothing would move, so "
+                           "the run starts from the small disturbance %s = %g %s (the one of "
+                           "limit-cycle; --init %s=0 starts at rest)",
+           m->states[k].name, x0[k], m->states[k].unit, m->states[k].name);
+}
+
 static int run_simulate(const cli_common *common, const cli_args *args) {
   shm_params *ps;
   int rc = cli_load_params(common, &ps);
@@ -112,7 +135,13 @@ static int run_simulate(const cli_common *common, const cli_args *args) {
   shm_ode_options opt;
   char ode_text[256], settings[2048];
   size_t plot_col[MAX_PLOT_VARS], n_plot_vars = 0;
+  char rest_note[400];
   rc = parse_init(m, ps->value, args, x0);
+  if (rc == CLI_OK) {
+    disturb_rest(m, ps->value, args, x0, rest_note, sizeof rest_note);
+    if (rest_note[0])
+      fprintf(stderr, "shimmy: note: %s\n", rest_note);
+  }
   if (rc == CLI_OK)
     rc = parse_plot_vars(m, args, plot_col, &n_plot_vars);
   if (rc == CLI_OK && n_plot_vars && !common->plot)
@@ -134,6 +163,9 @@ static int run_simulate(const cli_common *common, const cli_args *args) {
     return rc;
   }
   shm_simulation_settings(settings, sizeof settings, m, method, &opt, x0, t_end, dt);
+  if (rest_note[0])
+    snprintf(settings + strlen(settings), sizeof settings - strlen(settings), "; note: %s",
+             rest_note);
   shm_error err;
   shm_error_clear(&err);
   /* Into a file and without a figure, rows are written as they come: the
@@ -175,7 +207,8 @@ static int run_simulate(const cli_common *common, const cli_args *args) {
 
 static const cli_option simulate_options[] = {
     {"init", 1, "STATE=VALUE,...",
-     "initial state (SI units); missing states start from --start", 1},
+     "initial state (SI units); missing states start from --start (without --init, a start "
+     "at an equilibrium gets the small disturbance psi=0.01 rad, said in a note)", 1},
     {"start", 1, "initial|equilibrium",
      "where unnamed states start: the model's scenario (default; the origin for most "
      "models, touchdown for landing) or its equilibrium", 0},
