@@ -3,14 +3,15 @@
  * critical values over a sweep (k_crit(V)), and the values of one parameter
  * that keep the gear stable over the whole range of another. The options into
  * the critical-values study (shimmy/study_critical.h), its CSV out. */
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "boundary_cli.h"
 #include "shimmy/study_critical.h"
 
-/* --solve NAME[=MIN:MAX]: without a range, the study's default search range,
- * said in a note. */
+/* --solve NAME[=MIN:MAX]: without a range, lo and hi stay NAN: the study's
+ * default search range, widened while it finds nothing (solve_note). */
 static int solve_axis(const shm_params *ps, const char *spec, size_t *param, double *lo,
                       double *hi, char *note, size_t note_len) {
   const shm_model *m = ps->model;
@@ -19,13 +20,25 @@ static int solve_axis(const shm_params *ps, const char *spec, size_t *param, dou
   shm_error err;
   if (shm_params_lookup(m, spec, "--solve", param, &err) != SHM_OK)
     return cli_report(&err);
-  shm_critical_default_range(ps, *param, lo, hi);
-  const shm_param_info *pi = &m->params[*param];
-  snprintf(note, note_len, "--solve %s: searching %s = %.10g:%.10g %s (give --solve %s=MIN:MAX "
-                           "to choose)",
-           spec, pi->name, shm_param_to_display(m, *param, *lo),
-           shm_param_to_display(m, *param, *hi), pi->unit, pi->name);
+  *lo = *hi = NAN;
   return CLI_OK;
+}
+
+/* The note of a --solve without a range: the range the study searched. */
+static void solve_note(const shm_params *ps, const char *spec, const shm_critical_result *r,
+                       char *note, size_t note_len) {
+  const shm_model *m = ps->model;
+  const shm_param_info *pi = &m->params[r->param];
+  double lo, hi;
+  shm_critical_default_range(ps, r->param, &lo, &hi);
+  char widened[200] = "";
+  if (lo != r->lo || hi != r->hi)
+    snprintf(widened, sizeof widened, "; widened from %.10g:%.10g, where nothing was found",
+             shm_param_to_display(m, r->param, lo), shm_param_to_display(m, r->param, hi));
+  snprintf(note, note_len, "--solve %s: searched %s = %.10g:%.10g %s%s (give --solve %s=MIN:MAX "
+                           "to choose)",
+           spec, pi->name, shm_param_to_display(m, r->param, r->lo),
+           shm_param_to_display(m, r->param, r->hi), pi->unit, widened, pi->name);
 }
 
 /* --range NAME=MIN:MAX, by default the forward speed over 0:200 (display units). */
@@ -68,6 +81,7 @@ static int run_critical(const cli_common *common, const cli_args *args) {
     rc = range_axis(m, range, &o.param, &o.lo, &o.hi, note[1], sizeof note[1]);
   if (rc == CLI_OK && note[1][0])
     fprintf(stderr, "shimmy: note: %s\n", note[1]);
+  const int solve_default = rc == CLI_OK && solve && !strchr(solve, '=');
   shm_error err;
   long scan = 0;
   if (rc == CLI_OK)
@@ -86,6 +100,10 @@ static int run_critical(const cli_common *common, const cli_args *args) {
   shm_critical_result *r = NULL;
   if (rc == CLI_OK && shm_critical_run(ps, &o, &r, &err) != SHM_OK)
     rc = cli_report(&err);
+  if (rc == CLI_OK && solve_default) {
+    solve_note(ps, solve, r, note[1], sizeof note[1]);
+    fprintf(stderr, "shimmy: note: %s\n", note[1]);
+  }
   for (size_t i = 0; rc == CLI_OK && i < r->n_values; i++)
     if (r->status[i] != SHM_OK) {
       shm_error e = {r->status[i], ""};
@@ -140,7 +158,8 @@ const cli_command cli_cmd_critical = {
         "    there, 0: the end of the search range), critical_V (the speed at which that\n"
         "    damping is critical), omega, kind. Exit status 1 if no value works.\n"
         "Any parameters may take the roles of V and k. --solve NAME without a range searches\n"
-        "value +- 10 max(|value|, 1). A range end on an excluded bound (V=0) is moved inside\n"
+        "value +- 10 max(|value|, 1), widened tenfold up to three times while nothing is\n"
+        "found (to value +- 1e4 max(|value|, 1)). A range end on an excluded bound (V=0) is moved inside\n"
         "by 1e-3 of the range, with a note.",
     .options = critical_options,
     .run = run_critical,

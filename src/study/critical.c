@@ -50,11 +50,13 @@ const char *shm_crossing_change(const shm_crossing *c) {
   return "unstable->unstable";
 }
 
-void shm_critical_default_range(const shm_params *ps, size_t param, double *lo, double *hi) {
+/* v +- width max(|v|, 1) in display units, inside the valid range. */
+static void search_range(const shm_params *ps, size_t param, double width, double *lo,
+                         double *hi) {
   const shm_model *m = ps->model;
   const shm_param_info *pi = &m->params[param];
   const double v = shm_param_to_display(m, param, ps->value[param]);
-  const double w = 10.0 * fmax(fabs(v), 1.0);
+  const double w = width * fmax(fabs(v), 1.0);
   double a = v - w, b = v + w;
   if (a < pi->lo || (a == pi->lo && (pi->flags & SHM_PARAM_LO_OPEN)))
     a = pi->lo + 1e-3 * (b - pi->lo);
@@ -62,6 +64,10 @@ void shm_critical_default_range(const shm_params *ps, size_t param, double *lo, 
     b = pi->hi - 1e-3 * (pi->hi - a);
   *lo = shm_param_to_si(m, param, a);
   *hi = shm_param_to_si(m, param, b);
+}
+
+void shm_critical_default_range(const shm_params *ps, size_t param, double *lo, double *hi) {
+  search_range(ps, param, 10.0, lo, hi);
 }
 
 /* A parameter option: an index, or the model's parameter of `role`. */
@@ -277,6 +283,13 @@ static shm_status run_require(const shm_params *ps, const shm_critical_options *
   return shm_progress_end(&pr, err);
 }
 
+/* Nothing to report: no interval that works, or no crossing at any value. */
+static int found_nothing(const shm_critical_result *r) {
+  if (r->question == SHM_CRITICAL_REQUIRE_STABLE)
+    return r->n_intervals == 0;
+  return r->n_crossings == 0 && r->n_failed == 0;
+}
+
 shm_status shm_critical_run(const shm_params *ps, const shm_critical_options *o,
                             shm_critical_result **out, shm_error *err) {
   *out = NULL;
@@ -289,6 +302,29 @@ shm_status shm_critical_run(const shm_params *ps, const shm_critical_options *o,
   if (st == SHM_OK)
     st = r->question == SHM_CRITICAL_REQUIRE_STABLE ? run_require(ps, o, r, err)
                                                     : run_crossings(ps, o, r, err);
+  /* The default search range found nothing: widen it tenfold, up to three
+   * times (v +- 1e4 max(|v|, 1)), before saying so. */
+  const int by_default = isnan(o->lo) && isnan(o->hi);
+  for (double width = 100.0; st == SHM_OK && by_default && width <= 1e4 && found_nothing(r);
+       width *= 10.0) {
+    shm_critical_result *w = calloc(1, sizeof *w);
+    if (!w) {
+      st = shm_error_set(err, SHM_ENOMEM, "critical: out of memory");
+      break;
+    }
+    st = check_options(ps, o, w, err);
+    if (st == SHM_OK)
+      search_range(ps, w->param, width, &w->lo, &w->hi);
+    if (st == SHM_OK)
+      st = w->question == SHM_CRITICAL_REQUIRE_STABLE ? run_require(ps, o, w, err)
+                                                      : run_crossings(ps, o, w, err);
+    if (st != SHM_OK) {
+      shm_critical_free(w);
+      break;
+    }
+    shm_critical_free(r);
+    r = w;
+  }
   if (st != SHM_OK) {
     shm_critical_free(r);
     return st;
