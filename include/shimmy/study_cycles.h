@@ -97,7 +97,9 @@ typedef struct {
                           NULL (default): 0.01 on the section state */
   const double *large; /* the same; NULL (default): 1 on the section state */
   int warm;            /* chains along the first sweep (see above); default 0 */
-  int polish;          /* refine each cycle by shooting; default 0 */
+  int polish;          /* refine each cycle by shooting; default 0 (a run not
+                          settled by t_max is finished by shooting whatever
+                          polish says: refined 1 if that finds a stable cycle) */
   /* Settling (shimmy/settle.h) */
   double t_max;        /* give up after this simulated time [s]; default 20 */
   double settle_tol;   /* relative distance to the limit, in (0, 0.5]; default 1e-7 */
@@ -167,6 +169,18 @@ shm_status shm_cycles_run(const shm_params *ps, const shm_cycles_options *o,
 
 void shm_cycles_free(shm_cycles_result *r); /* NULL-safe */
 
+/* The amplitude above which a cycle is beyond the small-angle validity of
+ * the models (sin psi ~ psi in the strut and tyre kinematics, the tyre laws
+ * fitted to moderate slip) [rad]. */
+#define SHM_SMALL_ANGLE_LIMIT 0.3
+
+/* The rows on a cycle whose torsion-angle (section state) or slip-angle
+ * (measured output) amplitude, where the model gives those roles, is above
+ * SHM_SMALL_ANGLE_LIMIT, and a sentence saying so (with the largest such
+ * amplitude) into text[len] ("" if none). */
+size_t shm_cycles_beyond_small_angle(const shm_cycles_result *r, const shm_model *m,
+                                     char *text, size_t len);
+
 /* ---- CSV (src/output/cycles_csv.c) ------------------------------------------
  * The columns: the swept parameters (display units), start, outcome,
  * <section state>_amp, <output>_amp (output_amp for a model without one),
@@ -186,6 +200,9 @@ void shm_cycles_csv_head(shm_csv *csv, const shm_cycles_result *r, const shm_par
                          const shm_cycles_options *o);
 void shm_cycles_csv_point(shm_csv *csv, const shm_cycles_result *r, const shm_params *ps,
                           size_t point);
+/* After the last row: a warning comment for the cycles beyond the
+ * small-angle validity (shm_cycles_beyond_small_angle), if any. */
+void shm_cycles_csv_tail(shm_csv *csv, const shm_cycles_result *r, const shm_params *ps);
 
 #ifdef __cplusplus
 }

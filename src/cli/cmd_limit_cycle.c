@@ -217,8 +217,14 @@ static int run_limit_cycle(const cli_common *common, const cli_args *args) {
   }
   if (rc == CLI_OK && common->plot)
     rc = plot_cycles(common->plot, ps, &o, c.second_is_family, r);
+  if (rc == CLI_OK) {
+    char text[300];
+    if (shm_cycles_beyond_small_angle(r, ps->model, text, sizeof text))
+      fprintf(stderr, "shimmy: warning: %s\n", text);
+  }
   if (s.csv) {
     if (rc == CLI_OK) {
+      shm_cycles_csv_tail(s.csv, r, ps);
       if (shm_csv_close(s.csv, &err) != SHM_OK)
         rc = cli_report(&err);
     } else {

@@ -77,7 +77,7 @@ void shm_cycles_csv_point(shm_csv *csv, const shm_cycles_result *r, const shm_pa
     shm_csv_str(csv, shm_settle_outcome_name(r->outcome[i]));
     shm_csv_num(csv, r->section_amp[i]);
     shm_csv_num(csv, r->output_amp[i]);
-    if (r->period[i] > 0) {
+    if (r->period[i] > 0 && r->outcome[i] != SHM_SETTLE_DECAYED) {
       shm_csv_num(csv, r->omega[i]);
       shm_csv_num(csv, r->period[i]);
     } else {
@@ -103,6 +103,12 @@ void shm_cycles_csv_point(shm_csv *csv, const shm_cycles_result *r, const shm_pa
   }
 }
 
+void shm_cycles_csv_tail(shm_csv *csv, const shm_cycles_result *r, const shm_params *ps) {
+  char text[300];
+  if (shm_cycles_beyond_small_angle(r, ps->model, text, sizeof text))
+    shm_csv_comment(csv, "warning: %s", text);
+}
+
 shm_status shm_cycles_write_csv(const shm_cycles_result *r, const shm_params *ps,
                                 const shm_cycles_options *o, const char *path,
                                 shm_error *err) {
@@ -115,5 +121,6 @@ shm_status shm_cycles_write_csv(const shm_cycles_result *r, const shm_params *ps
   shm_cycles_csv_head(csv, r, ps, o);
   for (size_t k = 0; k < r->n_points; k++)
     shm_cycles_csv_point(csv, r, ps, k);
+  shm_cycles_csv_tail(csv, r, ps);
   return shm_csv_close(csv, err);
 }

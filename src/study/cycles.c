@@ -14,6 +14,7 @@
 #include "shimmy/study_cycles.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <omp.h>
 #include <stdlib.h>
 #include <string.h>
@@ -96,6 +97,28 @@ static void polish(const shm_model *m, const double *p, const job *jb, shm_settl
   *max_mult = orb.floquet.max_abs;
 }
 
+/* Shooting did not finish a run that had not settled: go on from where it
+ * got to for four times t_max more (an extended horizon), then shoot again;
+ * t_end and cycles count both runs. */
+static void extend(const shm_model *m, const double *p, const job *jb,
+                   const shm_cycles_result *res, shm_settle_result *r, int *refined,
+                   double *max_mult) {
+  shm_settle_options so = jb->so;
+  so.t_max = 4.0 * jb->so.t_max;
+  double x0[SHM_SETTLE_MAX_STATES];
+  memcpy(x0, r->x_final, m->n_states * sizeof *x0);
+  const double t_before = r->t_end;
+  const size_t cycles_before = r->cycles;
+  shm_settle_result more;
+  shm_error e;
+  if (shm_settle(m, p, res->method, &jb->o->ode, &so, x0, &more, &e) != SHM_OK)
+    return; /* the first run's estimates stand */
+  more.t_end += t_before;
+  more.cycles += cycles_before;
+  *r = more;
+  polish(m, p, jb, r, refined, max_mult);
+}
+
 static void point_params(const job *jb, size_t k, double *p) {
   size_t idx[SHM_CYCLES_MAX_SWEEPS];
   double si[SHM_CYCLES_MAX_SWEEPS];
@@ -139,8 +162,15 @@ static void run_point(const job *jb, const shm_cycles_result *res, size_t k, con
     }
     out->st[s] = shm_settle(m, p, res->method, &jb->o->ode, &jb->so, x0, &out->r[s],
                             &out->err[s]);
-    if (jb->o->polish && out->st[s] == SHM_OK)
+    /* A run that has not settled by t_max (a slowly attracting cycle, e.g.
+     * a Floquet multiplier of 0.97) is finished by shooting from where it
+     * got to, polish or not; it stays not-settled if that finds no stable
+     * cycle. */
+    if (out->st[s] == SHM_OK &&
+        (jb->o->polish || out->r[s].outcome == SHM_SETTLE_NOT_SETTLED))
       polish(m, p, jb, &out->r[s], &out->refined[s], &out->max_mult[s]);
+    if (out->st[s] == SHM_OK && out->r[s].outcome == SHM_SETTLE_NOT_SETTLED)
+      extend(m, p, jb, res, &out->r[s], &out->refined[s], &out->max_mult[s]);
   }
 }
 
@@ -424,4 +454,37 @@ shm_status shm_cycles_run(const shm_params *ps, const shm_cycles_options *o,
     res->n_failed += res->status[i] != SHM_OK;
   *out = res;
   return SHM_OK;
+}
+
+size_t shm_cycles_beyond_small_angle(const shm_cycles_result *r, const shm_model *m,
+                                     char *text, size_t len) {
+  double worst_v = 0.0, *worst = &worst_v;
+  const char *what_s = "", **what = &what_s;
+  const int psi = shm_model_role(m, SHM_ROLE_TORSION_ANGLE) == (long)r->section_state;
+  const int alpha =
+      r->amp_output >= 0 && shm_model_role(m, SHM_ROLE_SLIP_ANGLE) == r->amp_output;
+  size_t n = 0;
+  for (size_t i = 0; i < r->n_rows; i++) {
+    if (r->status[i] != SHM_OK || r->outcome[i] != SHM_SETTLE_CYCLE)
+      continue;
+    const double a = psi ? r->section_amp[i] : 0.0, b = alpha ? r->output_amp[i] : 0.0;
+    if (a <= SHM_SMALL_ANGLE_LIMIT && b <= SHM_SMALL_ANGLE_LIMIT)
+      continue;
+    n++;
+    if (a > *worst) {
+      *worst = a;
+      *what = m->states[r->section_state].name;
+    }
+    if (b > *worst) {
+      *worst = b;
+      *what = m->outputs[r->amp_output].name;
+    }
+  }
+  if (len)
+    text[0] = '\0';
+  if (n && len)
+    snprintf(text, len, "%zu cycle(s) beyond the small-angle validity of the model (amplitude "
+                        "above %g rad; the largest: %s = %.4g rad)",
+             n, SHM_SMALL_ANGLE_LIMIT, what_s, worst_v);
+  return n;
 }
