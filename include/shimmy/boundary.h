@@ -147,7 +147,7 @@ typedef struct {
 typedef struct {
   shm_boundary_kind kind;
   double x, y, omega;
-  char reason[200];
+  char reason[600];
 } shm_boundary_failure;
 
 typedef struct {

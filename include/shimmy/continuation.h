@@ -136,7 +136,7 @@ typedef struct {
   shm_cont_point *pt;
   double *x, *xmin, *xmax;
   size_t ip, ip2;         /* parameter indices (ip2 = ip for one-parameter branches) */
-  char stop_reason[256];  /* why the branch ended ("reached V = 100", ...) */
+  char stop_reason[1040];  /* why the branch ended ("reached V = 100", ...) */
   long flow_steps;        /* integrator steps spent (cycles) */
 } shm_branch;
 

@@ -136,7 +136,7 @@ typedef struct {
 /* One gear's answers (SI; NAN where there is none). */
 typedef struct {
   shm_status status;   /* SHM_OK; or why the gear failed (then only message holds) */
-  char message[256];   /* "" when OK */
+  char message[768];   /* "" when OK */
   int computed;        /* 0: before `first`, not run */
   /* critical speeds */
   size_t n_crossings;  /* every crossing found; the first SHM_BATCH_MAX_CROSSINGS stored */
@@ -163,7 +163,7 @@ typedef struct {
   /* fold */
   int fold_applies;    /* dry friction > 0 and fold asked */
   double fold_speed;   /* NAN: not found (fold_note says why) */
-  char fold_note[128];
+  char fold_note[640];
 } shm_batch_gear;
 
 struct shm_batch_result {

@@ -70,6 +70,20 @@
  *                        listed for it); n_failed counts them. The run still
  *                        returns SHM_OK; the command line refuses it.
  *   Require-stable:
+ *     friction_applies, friction_q, friction_omega, friction_note: with dry
+ *                        friction (the model's friction moment > 0, param
+ *                        its torsional damping) the linear answer ignores
+ *                        the friction, which keeps small disturbances at
+ *                        rest; the friction-aware damping needed is the one
+ *                        at which the fold of the friction-induced cycles
+ *                        (the lowest speed with a cycle) reaches
+ *                        require_hi. Found as the damping at which a cycle
+ *                        first appears from the large disturbance of
+ *                        shimmy/study_cycles.h at require_hi (bisection from
+ *                        the linear answer towards less damping, to 1e-4 of
+ *                        it); it assumes, as the batch's fold speed, that
+ *                        the speeds with a cycle form one interval from the
+ *                        fold up.
  *     n_intervals, interval  the intervals of q, increasing (shm_stable_interval:
  *                        at each end q SI, critical 1 if a boundary touches
  *                        there (then p SI, omega rad/s and kind say where), 0
@@ -141,6 +155,14 @@ typedef struct {
   size_t grid_nodes;
   size_t n_intervals;
   shm_stable_interval *interval;
+  /* require-stable with dry friction (the model's SHM_ROLE_FRICTION_MOMENT
+   * > 0) and param the torsional damping: the damping at which the fold
+   * speed of the friction-induced cycles reaches require_hi (friction_q, SI;
+   * NAN if not found, friction_note says why), the frequency of the cycle
+   * born there (friction_omega, rad/s) */
+  int friction_applies;
+  double friction_q, friction_omega;
+  char friction_note[640];
 } shm_critical_result;
 
 shm_critical_options shm_critical_options_default(void);

@@ -399,8 +399,8 @@ shm_status shm_boundary_compute(const shm_boundary_problem *pb, const shm_bounda
       r = bnd_newton(&sys, u0, a, u0[sd->fixed_coord], opt.newton_tol, opt.newton_max_iter,
                      &iters);
     if (r != 0) {
-      char why[200];
-      snprintf(why, sizeof why, "seed could not be refined (%.150s)",
+      char why[600];
+      snprintf(why, sizeof why, "seed could not be refined (%s)",
                r < 0 ? ctx.err.msg : (r == 2 ? "singular system" : "Newton did not converge"));
       if (add_failure(res, &fail_cap, kind, xs, ys, omega, why)) {
         st = shm_error_set(err, SHM_ENOMEM, "boundary: out of memory");

@@ -110,11 +110,27 @@ static int run_critical(const cli_common *common, const cli_args *args) {
       snprintf(e.msg, sizeof e.msg, "%s", r->message[i] ? r->message[i] : "");
       rc = cli_report(&e);
     }
-  const char *notes[2];
+  /* The linearisation has no friction term (model.h, mode 0): say so. */
+  char fnote[400] = "";
+  const long fr = shm_model_role(m, SHM_ROLE_FRICTION_MOMENT);
+  if (rc == CLI_OK && fr >= 0 && ps->value[fr] > 0.0) {
+    snprintf(fnote, sizeof fnote, "%s = %.10g %s: these are the eigenvalues' answers, which "
+                                  "ignore the dry friction (it holds small disturbances at "
+                                  "rest)%s",
+             m->params[fr].name, shm_param_to_display(m, (size_t)fr, ps->value[fr]),
+             m->params[fr].unit,
+             req ? "; the friction-aware damping needed is the row 'friction'"
+                 : "; --require-stable V=0:V_MAX --solve k gives the friction-aware damping "
+                   "needed");
+    fprintf(stderr, "shimmy: note: %s\n", fnote);
+  }
+  const char *notes[3];
   size_t nn = 0;
   for (int i = 0; i < 2; i++)
     if (note[i][0])
       notes[nn++] = note[i];
+  if (fnote[0])
+    notes[nn++] = fnote;
   if (rc == CLI_OK && shm_critical_write_csv(r, ps, notes, nn, common->out, &err) != SHM_OK)
     rc = cli_report(&err);
   if (rc == CLI_OK && req && r->n_intervals == 0)

@@ -39,7 +39,7 @@ typedef struct {
   double sx[NMAX];                  /* state scales (Hopf eigenvector, or start orbit) */
   double d_max;                     /* largest scaled distance of x0 from x_eq */
   int end_next;                     /* end after recording the next point */
-  char end_why[160];
+  char end_why[512];
   double qs_re[NMAX], qs_im[NMAX];  /* the eigenvector in scaled states */
   int hopf_start;                   /* the branch starts at a Hopf point (else at an orbit) */
   shm_hopf_info hopf;

@@ -547,7 +547,7 @@ shm_status pal_run_both(const pal_problem *pb, const shm_cont_options *opt, cons
   const size_t nu = pb->n;
   for (size_t i = 0; i < nu; i++)
     t0[i] = -t0[i];
-  char why1[256], why2[256];
+  char why1[512], why2[512];
   int mx;
   shm_status st = pal_run(pb, opt, u0, t0, first_flags, SHM_PT_REGULAR, why1, sizeof why1, &mx,
                           err);
@@ -561,6 +561,6 @@ shm_status pal_run_both(const pal_problem *pb, const shm_cont_options *opt, cons
   st = pal_run(pb, opt, u0, t0, second_flags, SHM_PT_REGULAR, why2, sizeof why2, &mx, err);
   if (after_second)
     after_second(pb->ctx, u0, mx, why2, sizeof why2, NULL);
-  snprintf(reason, reason_len, "one end: %.115s; other end: %.115s", why1, why2);
+  snprintf(reason, reason_len, "one end: %s; other end: %s", why1, why2);
   return st;
 }

@@ -108,7 +108,7 @@ static void numerical_comments(shm_csv *csv, const writer *w, size_t f) {
                     shm_param_to_display(m, xp, res->region[q].x), m->params[yp].name,
                     shm_param_to_display(m, yp, res->region[q].y), res->region[q].nodes);
   for (size_t q = 0; q < res->n_failures; q++) {
-    char what[400];
+    char what[900];
     failure_text(w, &res->failure[q], what, sizeof what);
     shm_csv_comment(csv, "%s%scould not follow a %s", lab, sep, what);
   }

@@ -1,5 +1,6 @@
 /* critical_csv.c: the CSV of the critical-values study
  * (shimmy/study_critical.h), the file `shimmy critical` writes. */
+#include <math.h>
 #include <stdio.h>
 
 #include "shimmy/csv.h"
@@ -135,6 +136,18 @@ static void write_require(shm_csv *csv, const shm_critical_result *r, const shm_
     shm_csv_comment(csv, "no value of %s in the search range keeps the gear stable over the "
                          "whole range of %s",
                     qn, pn);
+  if (r->friction_applies) {
+    shm_csv_comment(csv, "dry friction: the intervals above are the linear answer, which ignores "
+                         "the friction moment");
+    if (isnan(r->friction_q))
+      shm_csv_comment(csv, "friction-aware damping needed: not found (%s)", r->friction_note);
+    else
+      shm_csv_comment(csv, "friction-aware damping needed: %s %s %.10g %s: %s (row "
+                           "'friction': critical_%s is where the cycles fold, kind 'fold')",
+                      qn, m->roles && shm_model_role_binding(m, SHM_ROLE_TORSION_DAMPING)->sign < 0
+                              ? "<=" : ">=",
+                      disp(m, qp, r->friction_q), m->params[qp].unit, r->friction_note, pn);
+  }
   char crit_p[80];
   snprintf(crit_p, sizeof crit_p, "critical_%s", pn);
   const char *cols[] = {"interval", "end", qn, "critical", crit_p, "omega", "kind"};
@@ -142,6 +155,17 @@ static void write_require(shm_csv *csv, const shm_critical_result *r, const shm_
   for (size_t i = 0; i < r->n_intervals; i++) {
     end_fields(csv, m, pp, qp, (int)(i + 1), "min", &r->interval[i].lo);
     end_fields(csv, m, pp, qp, (int)(i + 1), "max", &r->interval[i].hi);
+  }
+  if (r->friction_applies && !isnan(r->friction_q)) {
+    const int up = shm_model_role_binding(m, SHM_ROLE_TORSION_DAMPING)->sign < 0;
+    shm_csv_str(csv, "friction");
+    shm_csv_str(csv, up ? "max" : "min");
+    shm_csv_num(csv, disp(m, qp, r->friction_q));
+    shm_csv_int(csv, 1);
+    shm_csv_num(csv, disp(m, pp, r->require_hi));
+    shm_csv_num(csv, r->friction_omega);
+    shm_csv_str(csv, "fold");
+    shm_csv_end_row(csv);
   }
 }
 

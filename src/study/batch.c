@@ -170,7 +170,7 @@ typedef struct {
 /* Copy an error into the gear (status, message with a prefix). */
 static void gear_fail(shm_batch_gear *g, shm_status st, const char *prefix, const char *msg) {
   g->status = st;
-  snprintf(g->message, sizeof g->message, "%.100s%.150s", prefix, msg);
+  snprintf(g->message, sizeof g->message, "%s%s", prefix, msg);
 }
 
 /* Cycles at the speeds v[n] from the starts asked; NULL on failure (err). */
@@ -224,7 +224,7 @@ static void fold_speed(const shm_params *q, const shm_batch_options *o, const sh
   for (size_t k = 0; k < nc && isnan(hi); k++) {
     const int c = k == 0 && isfinite(best) ? 1 : cycle_at(q, o, r->speed_param, cand[k], &e);
     if (c < 0) {
-      snprintf(g->fold_note, sizeof g->fold_note, "failed: %.110s", e.msg);
+      snprintf(g->fold_note, sizeof g->fold_note, "failed: %s", e.msg);
       return;
     }
     if (c)
@@ -237,7 +237,7 @@ static void fold_speed(const shm_params *q, const shm_batch_options *o, const sh
   double lo = r->lo;
   const int c0 = cycle_at(q, o, r->speed_param, lo, &e);
   if (c0 < 0) {
-    snprintf(g->fold_note, sizeof g->fold_note, "failed: %.110s", e.msg);
+    snprintf(g->fold_note, sizeof g->fold_note, "failed: %s", e.msg);
     return;
   }
   if (c0) {
@@ -249,7 +249,7 @@ static void fold_speed(const shm_params *q, const shm_batch_options *o, const sh
     const double mid = 0.5 * (lo + hi);
     const int c = cycle_at(q, o, r->speed_param, mid, &e);
     if (c < 0) {
-      snprintf(g->fold_note, sizeof g->fold_note, "failed: %.110s", e.msg);
+      snprintf(g->fold_note, sizeof g->fold_note, "failed: %s", e.msg);
       return;
     }
     if (c)

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "friction_damping.h"
 #include "progress.h"
 #include "si_value.h"
 #include "shimmy/linear.h"
@@ -325,6 +326,8 @@ shm_status shm_critical_run(const shm_params *ps, const shm_critical_options *o,
     shm_critical_free(r);
     r = w;
   }
+  if (st == SHM_OK && r->question == SHM_CRITICAL_REQUIRE_STABLE)
+    critical_friction_damping(ps, r);
   if (st != SHM_OK) {
     shm_critical_free(r);
     return st;
