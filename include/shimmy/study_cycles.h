@@ -144,8 +144,9 @@ struct shm_cycles_result {
   double *section_amp;        /* half peak-to-peak of the section state over the last
                                  cycle (its unit); 0 if decayed */
   double *output_amp;         /* the same of the measured output; 0 if none or decayed */
-  double *omega;              /* 2 pi / period [rad/s]; NAN if no full cycle was seen */
-  double *period;             /* [s]; NAN if no full cycle */
+  double *omega;              /* 2 pi / period [rad/s]; NAN if no full cycle was seen
+                                 or the run decayed */
+  double *period;             /* [s]; NAN if no full cycle or decayed */
   double *t_end;              /* simulated time [s]; 0 where Newton from the neighbour
                                  found the cycle */
   size_t *cycles;             /* section crossings seen */

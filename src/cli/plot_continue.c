@@ -36,7 +36,12 @@ int plot_continue(const char *path, const shm_params *ps, const shm_continue_res
   ax.xlabel = xl;
   ax.ylabel = yl;
   shm_plot_panel(pl, &ax);
-  int legend_s = 0, legend_u = 0;
+  int legend_s = 0, legend_u = 0, legend_stick = 0;
+  /* With dry friction the rest state sticks: whatever the frictionless
+   * linearisation says, it holds every disturbance inside the unstable
+   * inner cycle (docs/friction.md), so its line is drawn stable. */
+  const long fr = shm_model_role(m, SHM_ROLE_FRICTION_MOMENT);
+  const int sticks = fr >= 0 && ps->value[fr] > 0.0;
   for (size_t b = 0; b < r->n_branches; b++) {
     const shm_branch *br = &r->branch[b];
     if (two != is_curve(br->kind))
@@ -61,8 +66,9 @@ int plot_continue(const char *path, const shm_params *ps, const shm_continue_res
     /* Runs of equal stability, sharing their end points. */
     for (size_t a = 0; a + 1 < br->n;) {
       size_t e = a + 1;
-      const int s = two ? 1 : br->pt[a + 1].stable;
-      while (e + 1 < br->n && (two ? 1 : br->pt[e + 1].stable) == s)
+      const int rest = !two && sticks && br->kind == SHM_BRANCH_EQUILIBRIA;
+      const int s = two || rest ? 1 : br->pt[a + 1].stable;
+      while (e + 1 < br->n && (two || rest ? 1 : br->pt[e + 1].stable) == s)
         e++;
       shm_plot_style st = SHM_PLOT_STYLE_AUTO;
       st.colour = br->kind == SHM_BRANCH_CYCLES       ? 0
@@ -75,7 +81,9 @@ int plot_continue(const char *path, const shm_params *ps, const shm_continue_res
         label = "Hopf (HB)";
       if (two && br->kind == SHM_BRANCH_LP_CURVE && !legend_u++)
         label = "fold of cycles (LP)";
-      if (!two && s && !legend_s++)
+      if (rest && !legend_stick++)
+        label = "rest (sticks): stable below the inner cycle";
+      else if (!two && !rest && s && !legend_s++)
         label = "stable";
       if (!two && !s && !legend_u++)
         label = "unstable";

@@ -77,7 +77,7 @@ void shm_cycles_csv_point(shm_csv *csv, const shm_cycles_result *r, const shm_pa
     shm_csv_str(csv, shm_settle_outcome_name(r->outcome[i]));
     shm_csv_num(csv, r->section_amp[i]);
     shm_csv_num(csv, r->output_amp[i]);
-    if (r->period[i] > 0 && r->outcome[i] != SHM_SETTLE_DECAYED) {
+    if (r->period[i] > 0) {
       shm_csv_num(csv, r->omega[i]);
       shm_csv_num(csv, r->period[i]);
     } else {

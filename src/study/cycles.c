@@ -193,8 +193,10 @@ static void store_point(shm_cycles_result *res, size_t k, const point *pt) {
     res->outcome[i] = r->outcome;
     res->section_amp[i] = r->psi_amp;
     res->output_amp[i] = r->alpha_amp;
-    res->omega[i] = r->period > 0 ? r->omega : NAN;
-    res->period[i] = r->period > 0 ? r->period : NAN;
+    /* a decayed run has no cycle: its last swing's period is no answer */
+    const int has_period = r->period > 0 && r->outcome != SHM_SETTLE_DECAYED;
+    res->omega[i] = has_period ? r->omega : NAN;
+    res->period[i] = has_period ? r->period : NAN;
     res->t_end[i] = r->t_end;
     res->cycles[i] = r->cycles;
     res->rel_change[i] = r->rel_change;

@@ -77,7 +77,7 @@ compare "$TMP/my.csv" "$TMP/lin.csv" 1e-12 "the documented plugin's critical spe
 expect_status 0 "models --model plugin" -- "$SHIMMY" models --model "$FP" --out "$TMP/m.csv"
 expect_contains "$TMP/m.csv" "kind,name,unit,default,range,role,description" "description header"
 expect_contains "$TMP/m.csv" "parameter,beta,deg,0,[0; 90),," "beta with unit and range"
-expect_contains "$TMP/m.csv" "parameter,c,N m/rad,-100000,(-inf; inf),torsional stiffness (sign -1)," "c's role"
+expect_contains "$TMP/m.csv" "parameter,c,N m/rad,-100000,any,torsional stiffness (sign -1)," "c's role"
 expect_contains "$TMP/m.csv" "state,psi,rad,,,torsion angle," "psi's role"
 expect_contains "$TMP/m.csv" "switching,psi=+beta" "the freeplay's switching surfaces"
 expect_contains "$TMP/m.csv" "nonlinearity,Mc,rad,,,,of psi;" "the dead-zone spring"
