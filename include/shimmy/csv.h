@@ -71,10 +71,12 @@ void shm_format_double(char *buf, size_t len, double v);
  * standard output): a comment with the version and the model, then the
  * columns name, value (display units), unit, source (default, derived,
  * FILE:LINE or --set), range (valid values in interval notation, e.g.
- * "(0; inf)"), symbol, description, a row per parameter in the model's order. */
+ * "(0; 90)", "> 0", "any"), symbol, description, a row per parameter in the model's order. */
 shm_status shm_params_write_csv(const shm_params *ps, const char *path, shm_error *err);
 
-/* A parameter's valid range in interval notation, e.g. "(0; inf)", "[-90; 90]". */
+/* A parameter's valid range: interval notation where both ends are bounded
+ * ("[-90; 90]"), a comparison where one is ("> 0", "<= 5"), "any" where
+ * none is: no "inf" in a CSV. */
 void shm_param_range_text(const shm_param_info *pi, char *buf, size_t n);
 
 /* The description of a model (`shimmy models --model NAME`): a comment with

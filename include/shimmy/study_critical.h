@@ -36,7 +36,10 @@
  *                 (SHM_ROLE_SPEED) for crossings, its torsional damping
  *                 (SHM_ROLE_TORSION_DAMPING) for require-stable.
  *   lo, hi        its range, SI, lo < hi inside the valid range; both NAN
- *                 (default): shm_critical_default_range.
+ *                 (default): shm_critical_default_range, widened tenfold up
+ *                 to three times (v +- 1e4 max(|v|, 1)) while the question
+ *                 finds nothing (no interval; no crossing at any value); the
+ *                 result's lo, hi say the range searched.
  *   sweep         crossings only: the values of a second parameter at each
  *                 of which the crossings are found (shimmy/sweep.h; read
  *                 during the run only, the result keeps a copy); n = 0
