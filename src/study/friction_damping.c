@@ -78,9 +78,12 @@ void critical_friction_damping(const shm_params *ps, shm_critical_result *r) {
   const double scale = fmax(fabs(e->q), 1.0), tol = 1e-4 * scale;
   double lo = e->q, hi = NAN, omega = NAN, w;
   shm_error err;
-  for (double step = 0.02 * scale; isnan(hi); step *= 2.0) {
-    double q = e->q + dir * step;
-    if ((q - limit) * dir > 0)
+  /* Bracket (steps doubling from the linear answer until a cycle appears),
+   * then bisect; lo has no cycle, hi has one. */
+  for (double step = 0.02 * scale; isnan(hi) || fabs(hi - lo) > tol; step *= 2.0) {
+    const int bracketing = isnan(hi);
+    double q = bracketing ? e->q + dir * step : 0.5 * (lo + hi);
+    if (bracketing && (q - limit) * dir > 0)
       q = limit;
     const int c = cycle_at(ps, r->require_param, r->require_hi, r->param, q, &w, &err);
     if (c < 0) {
@@ -90,7 +93,7 @@ void critical_friction_damping(const shm_params *ps, shm_critical_result *r) {
     if (c) {
       hi = q;
       omega = w;
-    } else if (q == limit) {
+    } else if (bracketing && q == limit) {
       snprintf(r->friction_note, sizeof r->friction_note,
                "no friction-induced cycle at %s = %.10g up to the end of the search range",
                m->params[r->require_param].name,
@@ -98,20 +101,6 @@ void critical_friction_damping(const shm_params *ps, shm_critical_result *r) {
       return;
     } else {
       lo = q;
-    }
-  }
-  while (fabs(hi - lo) > tol) {
-    const double mid = 0.5 * (lo + hi);
-    const int c = cycle_at(ps, r->require_param, r->require_hi, r->param, mid, &w, &err);
-    if (c < 0) {
-      snprintf(r->friction_note, sizeof r->friction_note, "failed: %s", err.msg);
-      return;
-    }
-    if (c) {
-      hi = mid;
-      omega = w;
-    } else {
-      lo = mid;
     }
   }
   r->friction_q = lo;
