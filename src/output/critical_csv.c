@@ -1,5 +1,6 @@
 /* critical_csv.c: the CSV of the critical-values study
  * (shimmy/study_critical.h), the file `shimmy critical` writes. */
+#include <math.h>
 #include <stdio.h>
 
 #include "shimmy/csv.h"
@@ -7,6 +8,18 @@
 
 static double disp(const shm_model *m, size_t i, double si) {
   return shm_param_to_display(m, i, si);
+}
+
+/* What a range without crossings means at value i: stable throughout, or
+ * unstable throughout, and by which kind of root. */
+static void no_crossing_text(const shm_critical_result *r, size_t i, char *buf, size_t n) {
+  const size_t nu = r->n_unstable_throughout[i], nr = r->n_real_unstable_throughout[i];
+  if (nu == 0)
+    snprintf(buf, n, "no crossing in the range: stable throughout the range");
+  else
+    snprintf(buf, n, "no crossing in the range: unstable throughout the range (%s%s)",
+             nr ? (nr == 1 ? "a real root" : "real roots") : (nu == 2 ? "a complex pair" : "complex pairs"),
+             nr && nu > nr ? " and a complex pair" : "");
 }
 
 static void write_crossings(shm_csv *csv, const shm_critical_result *r, const shm_params *ps,
@@ -49,9 +62,12 @@ static void write_crossings(shm_csv *csv, const shm_critical_result *r, const sh
         shm_csv_comment(csv, "failed: %s", msg);
       continue;
     }
-    if (sw && r->first[i] == r->first[i + 1])
-      shm_csv_comment(csv, "%s = %.10g: no crossing in the range", m->params[sp].name,
-                      disp(m, sp, r->sweep.value[i]));
+    if (sw && r->first[i] == r->first[i + 1]) {
+      char why[200];
+      no_crossing_text(r, i, why, sizeof why);
+      shm_csv_comment(csv, "%s = %.10g: %s", m->params[sp].name, disp(m, sp, r->sweep.value[i]),
+                      why);
+    }
     for (size_t j = r->first[i]; j < r->first[i + 1]; j++) {
       const shm_crossing *c = &r->crossing[j];
       if (sw)
@@ -65,8 +81,11 @@ static void write_crossings(shm_csv *csv, const shm_critical_result *r, const sh
       shm_csv_end_row(csv);
     }
   }
-  if (!sw && r->status[0] == SHM_OK && r->n_crossings == 0)
-    shm_csv_comment(csv, "no crossing in the range: the stability does not change");
+  if (!sw && r->status[0] == SHM_OK && r->n_crossings == 0) {
+    char why[200];
+    no_crossing_text(r, 0, why, sizeof why);
+    shm_csv_comment(csv, "%s", why);
+  }
 }
 
 static void end_fields(shm_csv *csv, const shm_model *m, size_t pp, size_t qp, int iv,
@@ -117,6 +136,18 @@ static void write_require(shm_csv *csv, const shm_critical_result *r, const shm_
     shm_csv_comment(csv, "no value of %s in the search range keeps the gear stable over the "
                          "whole range of %s",
                     qn, pn);
+  if (r->friction_applies) {
+    shm_csv_comment(csv, "dry friction: the intervals above are the linear answer, which ignores "
+                         "the friction moment");
+    if (isnan(r->friction_q))
+      shm_csv_comment(csv, "friction-aware damping needed: not found (%s)", r->friction_note);
+    else
+      shm_csv_comment(csv, "friction-aware damping needed: %s %s %.10g %s: %s (row "
+                           "'friction': critical_%s is where the cycles fold, kind 'fold')",
+                      qn, m->roles && shm_model_role_binding(m, SHM_ROLE_TORSION_DAMPING)->sign < 0
+                              ? "<=" : ">=",
+                      disp(m, qp, r->friction_q), m->params[qp].unit, r->friction_note, pn);
+  }
   char crit_p[80];
   snprintf(crit_p, sizeof crit_p, "critical_%s", pn);
   const char *cols[] = {"interval", "end", qn, "critical", crit_p, "omega", "kind"};
@@ -124,6 +155,17 @@ static void write_require(shm_csv *csv, const shm_critical_result *r, const shm_
   for (size_t i = 0; i < r->n_intervals; i++) {
     end_fields(csv, m, pp, qp, (int)(i + 1), "min", &r->interval[i].lo);
     end_fields(csv, m, pp, qp, (int)(i + 1), "max", &r->interval[i].hi);
+  }
+  if (r->friction_applies && !isnan(r->friction_q)) {
+    const int up = shm_model_role_binding(m, SHM_ROLE_TORSION_DAMPING)->sign < 0;
+    shm_csv_str(csv, "friction");
+    shm_csv_str(csv, up ? "max" : "min");
+    shm_csv_num(csv, disp(m, qp, r->friction_q));
+    shm_csv_int(csv, 1);
+    shm_csv_num(csv, disp(m, pp, r->require_hi));
+    shm_csv_num(csv, r->friction_omega);
+    shm_csv_str(csv, "fold");
+    shm_csv_end_row(csv);
   }
 }
 

@@ -7,8 +7,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "friction_damping.h"
 #include "progress.h"
 #include "si_value.h"
+#include "shimmy/linear.h"
 #include "shimmy/study_critical.h"
 
 shm_critical_options shm_critical_options_default(void) {
@@ -34,6 +36,7 @@ void shm_critical_free(shm_critical_result *r) {
       free(r->message[i]);
   free(r->message);
   free(r->status);
+  free(r->n_unstable_throughout);
   free(r->first);
   free(r->crossing);
   free(r->interval);
@@ -48,11 +51,13 @@ const char *shm_crossing_change(const shm_crossing *c) {
   return "unstable->unstable";
 }
 
-void shm_critical_default_range(const shm_params *ps, size_t param, double *lo, double *hi) {
+/* v +- width max(|v|, 1) in display units, inside the valid range. */
+static void search_range(const shm_params *ps, size_t param, double width, double *lo,
+                         double *hi) {
   const shm_model *m = ps->model;
   const shm_param_info *pi = &m->params[param];
   const double v = shm_param_to_display(m, param, ps->value[param]);
-  const double w = 10.0 * fmax(fabs(v), 1.0);
+  const double w = width * fmax(fabs(v), 1.0);
   double a = v - w, b = v + w;
   if (a < pi->lo || (a == pi->lo && (pi->flags & SHM_PARAM_LO_OPEN)))
     a = pi->lo + 1e-3 * (b - pi->lo);
@@ -60,6 +65,10 @@ void shm_critical_default_range(const shm_params *ps, size_t param, double *lo, 
     b = pi->hi - 1e-3 * (pi->hi - a);
   *lo = shm_param_to_si(m, param, a);
   *hi = shm_param_to_si(m, param, b);
+}
+
+void shm_critical_default_range(const shm_params *ps, size_t param, double *lo, double *hi) {
+  search_range(ps, param, 10.0, lo, hi);
 }
 
 /* A parameter option: an index, or the model's parameter of `role`. */
@@ -176,6 +185,29 @@ static char *copy_text(const char *s) {
   return c;
 }
 
+/* The eigenvalues with Re > 0 (and the real ones of them) at the middle of
+ * the range, with the swept parameter (if any) at fsi. */
+static void count_unstable(const shm_params *ps, const shm_critical_result *r, size_t fixed,
+                           double fsi, size_t *n_unstable, size_t *n_real) {
+  const shm_model *m = ps->model;
+  const size_t n = m->n_states;
+  double *p = malloc((m->n_params + 2 * n) * sizeof *p);
+  if (!p)
+    return;
+  double *re = p + m->n_params, *im = re + n;
+  const size_t idx[2] = {r->param, fixed};
+  const double si[2] = {0.5 * (r->lo + r->hi), fsi};
+  shm_params_eval(ps, r->has_sweep ? 2 : 1, idx, si, p);
+  shm_error e;
+  if (shm_linear_eig(m, p, re, im, &e) == SHM_OK)
+    for (size_t j = 0; j < n; j++)
+      if (re[j] > 0.0) {
+        ++*n_unstable;
+        *n_real += im[j] == 0.0;
+      }
+  free(p);
+}
+
 static shm_status run_crossings(const shm_params *ps, const shm_critical_options *o,
                                 shm_critical_result *r, shm_error *err) {
   const size_t nv = r->has_sweep ? r->sweep.n : 1;
@@ -185,7 +217,8 @@ static shm_status run_crossings(const shm_params *ps, const shm_critical_options
   r->status = calloc(nv, sizeof *r->status);
   r->message = calloc(nv, sizeof *r->message);
   r->first = calloc(nv + 1, sizeof *r->first);
-  if (!cr || !ncr || !r->status || !r->message || !r->first) {
+  r->n_unstable_throughout = calloc(2 * nv, sizeof *r->n_unstable_throughout);
+  if (!cr || !ncr || !r->status || !r->message || !r->first || !r->n_unstable_throughout) {
     free(cr);
     free(ncr);
     return shm_error_set(err, SHM_ENOMEM, "critical: out of memory");
@@ -204,8 +237,12 @@ static shm_status run_crossings(const shm_params *ps, const shm_critical_options
                                       &fsi, r->n_scan, &cr[i], &ncr[i], &e);
     if (r->status[i] != SHM_OK)
       r->message[i] = copy_text(e.msg);
+    else if (ncr[i] == 0)
+      count_unstable(ps, r, fixed, fsi, &r->n_unstable_throughout[i],
+                     &r->n_unstable_throughout[nv + (size_t)i]);
     shm_progress_step(&pr, 1);
   }
+  r->n_real_unstable_throughout = r->n_unstable_throughout + nv;
   shm_status st = shm_progress_end(&pr, err);
   size_t total = 0;
   for (size_t i = 0; i < nv; i++) {
@@ -247,6 +284,13 @@ static shm_status run_require(const shm_params *ps, const shm_critical_options *
   return shm_progress_end(&pr, err);
 }
 
+/* Nothing to report: no interval that works, or no crossing at any value. */
+static int found_nothing(const shm_critical_result *r) {
+  if (r->question == SHM_CRITICAL_REQUIRE_STABLE)
+    return r->n_intervals == 0;
+  return r->n_crossings == 0 && r->n_failed == 0;
+}
+
 shm_status shm_critical_run(const shm_params *ps, const shm_critical_options *o,
                             shm_critical_result **out, shm_error *err) {
   *out = NULL;
@@ -259,6 +303,31 @@ shm_status shm_critical_run(const shm_params *ps, const shm_critical_options *o,
   if (st == SHM_OK)
     st = r->question == SHM_CRITICAL_REQUIRE_STABLE ? run_require(ps, o, r, err)
                                                     : run_crossings(ps, o, r, err);
+  /* The default search range found nothing: widen it tenfold, up to three
+   * times (v +- 1e4 max(|v|, 1)), before saying so. */
+  const int by_default = isnan(o->lo) && isnan(o->hi);
+  for (double width = 100.0; st == SHM_OK && by_default && width <= 1e4 && found_nothing(r);
+       width *= 10.0) {
+    shm_critical_result *w = calloc(1, sizeof *w);
+    if (!w) {
+      st = shm_error_set(err, SHM_ENOMEM, "critical: out of memory");
+      break;
+    }
+    st = check_options(ps, o, w, err);
+    if (st == SHM_OK)
+      search_range(ps, w->param, width, &w->lo, &w->hi);
+    if (st == SHM_OK)
+      st = w->question == SHM_CRITICAL_REQUIRE_STABLE ? run_require(ps, o, w, err)
+                                                      : run_crossings(ps, o, w, err);
+    if (st != SHM_OK) {
+      shm_critical_free(w);
+      break;
+    }
+    shm_critical_free(r);
+    r = w;
+  }
+  if (st == SHM_OK && r->question == SHM_CRITICAL_REQUIRE_STABLE)
+    critical_friction_damping(ps, r);
   if (st != SHM_OK) {
     shm_critical_free(r);
     return st;
