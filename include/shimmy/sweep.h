@@ -30,6 +30,15 @@ typedef struct {
 shm_status shm_sweep_parse(const shm_model *model, const char *spec, const char *what,
                            shm_sweep *sw, shm_error *err);
 
+/* The sweeps "NAME=START:STOP:N" and "NAME=V1,V2,..." of parameter `param`
+ * built from numbers (display units), with the same values and checks as
+ * their parsed text; spec gets the numbers with 17 digits (a caller that
+ * shows the sweep may write its own text there). Freed with shm_sweep_free. */
+shm_status shm_sweep_linear(const shm_model *model, size_t param, double start, double stop,
+                            size_t n, shm_sweep *sw, shm_error *err);
+shm_status shm_sweep_list(const shm_model *model, size_t param, size_t n, const double *values,
+                          shm_sweep *sw, shm_error *err);
+
 /* Parse "NAME=START:STOP" (a range without a count), as in --x V=0:180. */
 shm_status shm_range_parse(const shm_model *model, const char *spec, const char *what,
                            size_t *param, double *lo_si, double *hi_si, shm_error *err);

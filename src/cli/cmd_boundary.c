@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "boundary_cli.h"
+#include "reproduce.h"
 #include "shimmy/study_boundary.h"
 
 int cli_box_axis(const shm_model *m, const char *spec, const char *what, size_t *param,
@@ -53,9 +54,9 @@ static int parse_options(const shm_params *ps, const cli_common *common, const c
     o->family = family->value;
   }
   long scan;
-  int rc = cli_get_long(args, "scan", 41, 3, 2000, &scan);
+  int rc = cli_get_long(args, "scan", CLI_BOUNDARY_SCAN, 3, 2000, &scan);
   if (rc == CLI_OK)
-    rc = cli_get_double(args, "step", 0.005, 1e-6, 0.1, &o->trace.step_max);
+    rc = cli_get_double(args, "step", CLI_BOUNDARY_STEP, 1e-6, 0.1, &o->trace.step_max);
   if (rc != CLI_OK)
     return rc;
   o->trace.scan_nx = o->trace.scan_ny = (size_t)scan;
@@ -71,7 +72,7 @@ static int parse_options(const shm_params *ps, const cli_common *common, const c
   }
   if (cli_get(args, "closed-form")) {
     long npts;
-    rc = cli_get_long(args, "points", 401, 2, 10000000, &npts);
+    rc = cli_get_long(args, "points", CLI_BOUNDARY_POINTS, 2, 10000000, &npts);
     o->closed_form = 1;
     o->closed_points = (size_t)npts;
   }

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "reproduce.h"
 #include "plot_continue.h"
 #include "shimmy/study_continue.h"
 
@@ -134,9 +135,9 @@ static int parse_options(const cli_common *common, const cli_args *args, const s
   k->param_scale = shm_param_to_si(m, ip, pscale);
   k->param2_scale = two ? shm_param_to_si(m, ip2, pscale2) : 0.0;
   if (!cli_get(args, "rtol"))
-    k->orbit.ode.rtol = 1e-10;
+    k->orbit.ode.rtol = CLI_CONTINUE_RTOL;
   if (!cli_get(args, "atol"))
-    k->orbit.ode.atol = 1e-12;
+    k->orbit.ode.atol = CLI_CONTINUE_ATOL;
   k->max_points = (size_t)max_points;
   k->max_iter = (int)max_iter;
   k->uz = k->n_uz ? uz : NULL;

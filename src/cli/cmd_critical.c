@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "boundary_cli.h"
+#include "reproduce.h"
 #include "shimmy/study_critical.h"
 
 /* --solve NAME[=MIN:MAX]: without a range, the study's default search range,
@@ -71,7 +72,8 @@ static int run_critical(const cli_common *common, const cli_args *args) {
   shm_error err;
   long scan = 0;
   if (rc == CLI_OK)
-    rc = cli_get_long(args, "scan", req ? 41 : 401, req ? 3 : 2, req ? 2000 : 10000000, &scan);
+    rc = cli_get_long(args, "scan", req ? CLI_CRITICAL_GRID : CLI_CRITICAL_SCAN, req ? 3 : 2,
+                      req ? 2000 : 10000000, &scan);
   if (rc == CLI_OK && req) {
     o.grid_nodes = (size_t)scan;
     rc = cli_box_axis(m, req, "--require-stable", &o.require_param, &o.require_lo,

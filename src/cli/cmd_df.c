@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "reproduce.h"
 #include "plot_df.h"
 #include "shimmy/study_df.h"
 
@@ -65,9 +66,9 @@ static int parse_hb(const cli_args *args, shm_df_options *o) {
     return cli_error(CLI_USAGE, "--approx %s: expected exact or poly", approx);
   o->approx = approx && strcmp(approx, "poly") == 0 ? SHM_DF_APPROX_POLY : SHM_DF_APPROX_EXACT;
   long order, samples, scan;
-  int rc = cli_get_long(args, "poly-order", 2, 0, 1000, &order);
+  int rc = cli_get_long(args, "poly-order", CLI_DF_POLY_ORDER, 0, 1000, &order);
   if (rc == CLI_OK)
-    rc = cli_get_long(args, "fit-samples", 200, 1, 100000, &samples);
+    rc = cli_get_long(args, "fit-samples", CLI_DF_FIT_SAMPLES, 1, 100000, &samples);
   if (rc != CLI_OK)
     return rc;
   o->fit.degree = (size_t)order;
@@ -82,7 +83,7 @@ static int parse_hb(const cli_args *args, shm_df_options *o) {
   const char *ar = cli_get(args, "amp-range");
   if (ar && (rc = parse_amp_range("amp-range", ar, &o->hb.a_min, &o->hb.a_max)) != CLI_OK)
     return rc;
-  rc = cli_get_long(args, "scan", 1000, 2, 10000000, &scan);
+  rc = cli_get_long(args, "scan", CLI_DF_SCAN, 2, 10000000, &scan);
   o->hb.n_scan = (size_t)scan;
   return rc;
 }

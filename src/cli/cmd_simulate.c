@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "reproduce.h"
 #include "plots.h"
 
 /* The start: the model's scenario (--start initial, the default: the origin
@@ -118,9 +119,9 @@ static int run_simulate(const cli_common *common, const cli_args *args) {
   if (rc == CLI_OK && n_plot_vars && !common->plot)
     rc = cli_error(CLI_USAGE, "--plot-vars needs --plot FILE");
   if (rc == CLI_OK)
-    rc = cli_get_double(args, "t-end", 4.0, 1e-12, 1e9, &t_end);
+    rc = cli_get_double(args, "t-end", CLI_SIMULATE_T_END, 1e-12, 1e9, &t_end);
   if (rc == CLI_OK)
-    rc = cli_get_double(args, "dt", 1e-3, 1e-12, 1e9, &dt);
+    rc = cli_get_double(args, "dt", CLI_SIMULATE_DT, 1e-12, 1e9, &dt);
   if (rc == CLI_OK && t_end / dt > 5e7)
     rc = cli_error(CLI_USAGE, "--t-end %g --dt %g: more than 5e7 output samples", t_end, dt);
   if (rc == CLI_OK)

@@ -57,6 +57,72 @@ static shm_status check_all(const shm_model *model, const char *what, const char
   return SHM_OK;
 }
 
+/* n values from a to b (display units, both ends included) into sw->value (SI). */
+static shm_status fill_linear(const shm_model *model, double a, double b, size_t n,
+                              shm_sweep *sw) {
+  sw->n = n;
+  sw->value = malloc(n * sizeof *sw->value);
+  if (!sw->value)
+    return SHM_ENOMEM;
+  for (size_t i = 0; i < n; i++) {
+    const double s = n == 1 ? 0.0 : (double)i / (double)(n - 1);
+    /* b - a overflows for ends near +-1.8e308: then a(1-s) + b s */
+    const double span = b - a;
+    const double v = i + 1 == n && n > 1 ? b
+                     : isfinite(span)     ? a + s * span
+                                          : a * (1.0 - s) + b * s;
+    sw->value[i] = shm_param_to_si(model, sw->param, v);
+  }
+  return SHM_OK;
+}
+
+shm_status shm_sweep_linear(const shm_model *model, size_t param, double start, double stop,
+                            size_t n, shm_sweep *sw, shm_error *err) {
+  memset(sw, 0, sizeof *sw);
+  if (param >= model->n_params)
+    return shm_error_set(err, SHM_EINVAL, "sweep: no parameter %zu in model %s", param,
+                         model->name);
+  sw->param = param;
+  snprintf(sw->spec, sizeof sw->spec, "%s=%.17g:%.17g:%zu", model->params[param].name, start,
+           stop, n);
+  if (n < 1 || n > SHM_SWEEP_MAX_POINTS || !isfinite(start) || !isfinite(stop) ||
+      (n > 1 && start == stop))
+    return shm_error_set(err, SHM_ERANGE,
+                         "sweep %s: need finite ends, distinct for more than one point, and "
+                         "1 to %d points",
+                         sw->spec, SHM_SWEEP_MAX_POINTS);
+  if (fill_linear(model, start, stop, n, sw) != SHM_OK)
+    return shm_error_set(err, SHM_ENOMEM, "sweep %s: out of memory", sw->spec);
+  const shm_status st = check_all(model, "sweep", sw->spec, sw, err);
+  if (st != SHM_OK)
+    shm_sweep_free(sw);
+  return st;
+}
+
+shm_status shm_sweep_list(const shm_model *model, size_t param, size_t n, const double *values,
+                          shm_sweep *sw, shm_error *err) {
+  memset(sw, 0, sizeof *sw);
+  if (param >= model->n_params || n < 1 || n > SHM_SWEEP_MAX_POINTS)
+    return shm_error_set(err, SHM_EINVAL, "sweep: parameter %zu, %zu values: no such sweep",
+                         param, n);
+  sw->param = param;
+  size_t len = (size_t)snprintf(sw->spec, sizeof sw->spec, "%s=", model->params[param].name);
+  sw->value = malloc(n * sizeof *sw->value);
+  if (!sw->value)
+    return shm_error_set(err, SHM_ENOMEM, "sweep %s...: out of memory", sw->spec);
+  sw->n = n;
+  for (size_t i = 0; i < n; i++) {
+    if (len < sizeof sw->spec)
+      len += (size_t)snprintf(sw->spec + len, sizeof sw->spec - len, "%s%.17g", i ? "," : "",
+                              values[i]);
+    sw->value[i] = shm_param_to_si(model, param, values[i]);
+  }
+  const shm_status st = check_all(model, "sweep", sw->spec, sw, err);
+  if (st != SHM_OK)
+    shm_sweep_free(sw);
+  return st;
+}
+
 shm_status shm_sweep_parse(const shm_model *model, const char *spec, const char *what,
                            shm_sweep *sw, shm_error *err) {
   memset(sw, 0, sizeof *sw);
@@ -90,19 +156,9 @@ shm_status shm_sweep_parse(const shm_model *model, const char *spec, const char 
                            what, spec, SHM_SWEEP_MAX_POINTS);
     if (nd > 1 && a == b)
       return shm_error_set(err, SHM_ERANGE, "%s %s: START equals STOP but N > 1", what, spec);
-    sw->n = (size_t)nd;
-    sw->value = malloc(sw->n * sizeof *sw->value);
-    if (!sw->value)
-      return shm_error_set(err, SHM_ENOMEM, "%s %s: out of memory", what, spec);
-    for (size_t i = 0; i < sw->n; i++) {
-      const double s = sw->n == 1 ? 0.0 : (double)i / (double)(sw->n - 1);
-      /* b - a overflows for ends near +-1.8e308: then a(1-s) + b s */
-      const double span = b - a;
-      const double v = i + 1 == sw->n && sw->n > 1 ? b
-                       : isfinite(span)            ? a + s * span
-                                                   : a * (1.0 - s) + b * s;
-      sw->value[i] = shm_param_to_si(model, sw->param, v);
-    }
+    st = fill_linear(model, a, b, (size_t)nd, sw);
+    if (st != SHM_OK)
+      return shm_error_set(err, st, "%s %s: out of memory", what, spec);
   } else {
     size_t count = 1;
     for (const char *c = rest; *c; c++)

@@ -46,6 +46,36 @@ assert "<code>default</code>" in html and "<code>derived</code>" in html
 assert "Critical speeds" in html and "Damping needed" in html and "Table 2" in html
 PY
 
+# Every "Reproduce:" command of the report, run as printed (in a fresh
+# folder), writes the CSV the report holds for that figure or table: the same
+# rows ('#' lines aside). The report fills the studies' options itself and
+# prints the command from them, so this checks the printing against the
+# command line's own parsing.
+mkdir -p "$TMP/reproduce"
+python3 - "$SHIMMY" "$R" "$TMP/reproduce" <<'PY' && ok || bad "nominal: reproduce commands"
+import html, os, re, shlex, subprocess, sys
+shimmy, report, work = sys.argv[1:4]
+text = open(os.path.join(report, "index.html"), encoding="utf-8").read()
+cmds = [html.unescape(c) for c in re.findall(r"Reproduce: <code>(.*?)</code>", text)]
+assert len(cmds) >= 15, cmds
+def rows(path):
+    with open(path, encoding="utf-8") as f:
+        return [l for l in f if not l.startswith("#")]
+bad = 0
+for c in cmds:
+    argv = shlex.split(c)
+    assert argv[0] == "shimmy", c
+    out = argv[argv.index("--out") + 1]
+    p = subprocess.run([shimmy] + argv[1:], cwd=work, capture_output=True, text=True)
+    if p.returncode != 0:
+        print(f"exit {p.returncode}: {c}\n{p.stderr}", file=sys.stderr)
+        bad += 1
+    elif rows(os.path.join(work, out)) != rows(os.path.join(report, out)):
+        print(f"{out} differs from the report's: {c}", file=sys.stderr)
+        bad += 1
+sys.exit(1 if bad else 0)
+PY
+
 # Again over the same folder: the earlier report is replaced.
 expect_status 0 "report over an earlier report" -- "$SHIMMY" report --quiet --speeds 10:60 --out "$TMP/nominal"
 expect_contains "$TMP/nominal/index.html" "Speed range 10–60 m/s" "the new report replaced the old"

@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "sections.h"
 #include "shimmy/model_ext.h"
 #include "validation.h"
 
@@ -57,17 +58,18 @@ static double critical_with(rep_ctx *r, crit_with *cache, shm_role role, double 
   const long i = role_param(r, role);
   if (i < 0 || r->iV < 0)
     return NAN;
-  char stem[64], set[96], range[96], what[200];
+  char stem[64], what[200];
   snprintf(stem, sizeof stem, "critical_%s%g", r->m->params[i].name, value);
   snprintf(source, len, "%s.csv", stem);
   if (cache->done && cache->param == i && cache->value == value)
     return cache->vc;
-  snprintf(set, sizeof set, "%s=%g", r->m->params[i].name, value);
-  snprintf(range, sizeof range, "%s=%.17g:%.17g", r->m->params[r->iV].name, r->v_lo, r->v_hi);
   snprintf(what, sizeof what, "validation: critical speed at %s = %g", r->m->params[i].name,
            value);
-  const char *sets[] = {set};
-  shm_critical_result *c = rep_critical(r, stem, what, 1, sets, range, NULL, NULL);
+  shm_critical_options o = cli_critical_defaults(SHM_CRITICAL_CROSSINGS, r->common->threads);
+  sec_axis(r, r->iV, r->v_lo, r->v_hi, &o.param, &o.lo, &o.hi);
+  const rep_job job = {.stem = stem, .what = what, .n_sets = 1,
+                       .sets = {{(size_t)i, rep_round(value, 6)}}};
+  shm_critical_result *c = rep_critical(r, &job, &o);
   if (!c)
     return NAN;
   *cache = (crit_with){1, i, value,
@@ -125,14 +127,20 @@ static void unstable_interval(rep_ctx *r, const shm_paper_claim *c, measure *q) 
   if (ie < 0 || r->iV < 0)
     return;
   const char *pn = r->m->params[ie].name, *vn = r->m->params[r->iV].name;
-  char stem[64], set[64], sweep[96], what[200];
+  char stem[64], what[200];
   snprintf(stem, sizeof stem, "eig_%s_%s%g", pn, vn, c->at[0]);
-  snprintf(set, sizeof set, "%s=%g", vn, c->at[0]);
-  snprintf(sweep, sizeof sweep, "%s=%g:%g:%g", pn, c->at[1], c->at[2], c->at[3]);
   snprintf(what, sizeof what, "validation: %s sweep at %s = %g %s", shm_role_label(c->role), vn,
            c->at[0], r->m->params[r->iV].unit);
-  const char *sets[] = {set}, *sweeps[] = {sweep};
-  shm_eig_sweep_result *t = rep_eig(r, stem, what, 1, sets, 1, sweeps, 0);
+  shm_eig_sweep_options o = cli_eig_defaults(r->common->threads);
+  const rep_job job = {.stem = stem, .what = what, .n_sets = 1,
+                       .sets = {{(size_t)r->iV, rep_round(c->at[0], 6)}}};
+  o.n_sweeps = 1;
+  shm_eig_sweep_result *t =
+      rep_sweep_linear(r, stem, (size_t)ie, rep_round(c->at[1], 6), rep_round(c->at[2], 6),
+                       (size_t)c->at[3], &o.sweep[0])
+          ? rep_eig(r, &job, &o)
+          : NULL;
+  shm_sweep_free(&o.sweep[0]);
   if (!t)
     return;
   double lo = NAN, hi = NAN;

@@ -2,10 +2,11 @@
  *
  * The report calls the library's studies directly (include/shimmy/study_*.h:
  * eigenvalues, critical values, boundaries, describing functions, limit
- * cycles, continuation; the simulation and the parameter table), each with
- * its options written as the command-line text `shimmy CMD` takes, parsed by
- * the same functions, so that the command line shown under every figure
- * reproduces its CSV. Each run writes its CSV through the study's writer
+ * cycles, continuation; the simulation and the parameter table): the
+ * sections fill the studies' option structs (from the commands' defaults,
+ * ../reproduce.h) and the command line shown under every figure is written
+ * from those options (the CLI test runs each and compares its CSV with the
+ * report's). Each run writes its CSV through the study's writer
  * (the bytes the command writes) and its figure through the command's plot
  * function, into a temporary sibling of the output folder; the results stay
  * in memory (rep_results) for the later sections and the validation, which
@@ -35,6 +36,7 @@
 #include <stdio.h>
 
 #include "../cli.h"
+#include "../reproduce.h"
 
 /* ---- HTML --------------------------------------------------------------- */
 
@@ -68,13 +70,6 @@ typedef enum {
   REP_M_CONTINUE,
   REP_M_COUNT
 } rep_method;
-
-/* The `shimmy` command line that reproduces a figure or table: the command,
- * the gear's --model/--params/--set, the options, --out and --plot. */
-typedef struct {
-  char text[2048];
-  size_t len;
-} rep_cmdline;
 
 #define REP_MAX_RUNS 64
 typedef struct {
@@ -126,29 +121,14 @@ typedef struct rep_ctx {
   struct rep_results *res;  /* the studies' results, kept for the validation */
 } rep_ctx;
 
-/* The command line of a run of `command` on the gear: "shimmy COMMAND
- * --model M [--params F] [--set ...]"; then options; then --out STEM.csv
- * (and --plot STEM.svg). Words with characters a shell treats specially are
- * single-quoted. */
-void rep_cmd_start(const rep_ctx *r, rep_cmdline *c, const char *command);
-void rep_cmd_word(rep_cmdline *c, const char *word);
-void rep_cmd_opt(rep_cmdline *c, const char *opt, const char *value);
-void rep_cmd_finish(rep_cmdline *c, const char *stem, int plot);
-
 /* dir/stem.ext into buf. */
 const char *rep_path(const rep_ctx *r, const char *stem, const char *ext, char *buf, size_t len);
-
-/* The gear with extra NAME=VALUE assignments (display units, as --set after
- * the user's): loaded again from --model/--params/--set, then `sets`, then
- * finished, so derived parameters follow as on the command line. */
-shm_status rep_params_with(const rep_ctx *r, size_t n_sets, const char *const *sets,
-                           shm_params **out, shm_error *err);
 
 /* Record a finished run (started at t0 = rep_now()): its time under
  * `method`, its command line, and, if err is not NULL, its failure with the
  * study's message; prints the progress line. Returns 0 if it succeeded. */
 int rep_done(rep_ctx *r, rep_method method, const char *stem, const char *what,
-             const rep_cmdline *cmd, const shm_error *err, double t0);
+             const cli_cmdline *cmd, const shm_error *err, double t0);
 
 /* Time a piece of work done in-process (library calls) under a method. */
 double rep_now(void);

@@ -9,6 +9,7 @@
 
 #include <stddef.h>
 
+#include "../reproduce.h"
 #include "report.h"
 #include "shimmy/study_boundary.h"
 #include "shimmy/study_continue.h"
@@ -71,42 +72,47 @@ typedef struct {
 
 rep_crow *rep_cont_rows(const shm_continue_result *c, size_t *n);
 
-/* The runs of the studies (studies.c): the options as command-line text,
- * the extra --set assignments (display units) where given; each writes
- * dir/STEM.csv (and with `plot` dir/STEM.svg) and records the run with the
- * command line that reproduces it. NULL if it failed (recorded with the
- * study's message). */
-shm_eig_sweep_result *rep_eig(rep_ctx *r, const char *stem, const char *what, size_t n_sets,
-                              const char *const *sets, size_t n_sweeps,
-                              const char *const *sweeps, int plot);
-/* Crossings of `range` ("NAME=MIN:MAX"), or with `require` the values of
- * `solve` that keep the gear stable over `require` (a result without
- * intervals is an answer, not a failure). */
-shm_critical_result *rep_critical(rep_ctx *r, const char *stem, const char *what, size_t n_sets,
-                                  const char *const *sets, const char *range,
-                                  const char *require, const char *solve);
-/* closed_points 0: the numerical method; else the closed form at so many x. */
-shm_boundary_study_result *rep_boundary(rep_ctx *r, const char *stem, const char *what,
-                                        const char *x, const char *y, const char *family,
-                                        size_t closed_points, int plot);
-/* compare_settle_tol non-NULL: --compare-sim with that --settle-tol. */
-shm_df_result *rep_df(rep_ctx *r, const char *stem, const char *what, const char *sweep,
-                      const char *family, int poly, const char *compare_settle_tol, int plot);
-shm_continue_result *rep_continue(rep_ctx *r, const char *stem, const char *what,
-                                  const char *param, const char *param2, const char *uz,
-                                  int cycles, int plot);
+/* A run of a study for the report (studies.c): the stem of its CSV (and
+ * figure), what it computes (the progress line and the record), extra
+ * assignments to the gear (display units, as --set after the user's), and
+ * whether it draws STEM.svg. */
+typedef struct {
+  size_t param;
+  double value;
+} rep_set;
+typedef struct {
+  const char *stem, *what;
+  size_t n_sets;
+  rep_set sets[2];
+  int plot;
+} rep_job;
 
-/* A simulation (`shimmy simulate`): init "STATE=VALUE,..." (SI), t_end and
- * dt as text (NULL: the command's defaults), plot_vars a --plot-vars list
- * (NULL: the standard figure). */
-shm_history *rep_simulate(rep_ctx *r, const char *stem, const char *what, size_t n_sets,
-                          const char *const *sets, const char *init, const char *t_end,
-                          const char *dt, const char *plot_vars);
-/* Limit cycles from simulation (`shimmy limit-cycle`): start "small",
- * "large" or "both"; sweep and family may be NULL. */
-shm_cycles_result *rep_cycles(rep_ctx *r, const char *stem, const char *what, const char *sweep,
-                              const char *start, int warm, const char *settle_tol,
-                              const char *family, int plot);
+/* Each runs its study on the options the section filled (start from the
+ * command's defaults, cli_*_defaults in reproduce.h), writes dir/STEM.csv
+ * (and STEM.svg) and records the run with the command line that reproduces
+ * it. NULL if it failed (recorded with the study's message). A critical
+ * result without intervals is an answer, not a failure. */
+shm_eig_sweep_result *rep_eig(rep_ctx *r, const rep_job *job, const shm_eig_sweep_options *o);
+shm_critical_result *rep_critical(rep_ctx *r, const rep_job *job, const shm_critical_options *o);
+shm_boundary_study_result *rep_boundary(rep_ctx *r, const rep_job *job,
+                                        const shm_boundary_study_options *o);
+shm_df_result *rep_df(rep_ctx *r, const rep_job *job, const shm_df_options *o);
+shm_continue_result *rep_continue(rep_ctx *r, const rep_job *job,
+                                  const shm_continue_options *o);
+shm_history *rep_simulate(rep_ctx *r, const rep_job *job, const cli_simulate_options *o);
+shm_cycles_result *rep_cycles(rep_ctx *r, const rep_job *job, const shm_cycles_options *o);
+
+/* The sweep "NAME=START:STOP:N" (display units) of parameter p, and the
+ * list NAME=V1,... of n values; its spec is the text the CLI reads. 0 and
+ * the failure recorded under `stem` if the values are out of range. */
+int rep_sweep_linear(rep_ctx *r, const char *stem, size_t p, double start, double stop,
+                     size_t n, shm_sweep *sw);
+int rep_sweep_list(rep_ctx *r, const char *stem, size_t p, size_t n, const double *values,
+                   shm_sweep *sw);
+
+/* x to `digits` significant decimal digits (the report's family values,
+ * e.g. c/2, are shown and used so). */
+double rep_round(double x, int digits);
 
 /* Largest |x| of column col (1 + state index) of a history over t >= t_from;
  * NAN for a NULL history. */

@@ -1,6 +1,6 @@
 /* run.c: the record of the report's runs (time, the command line that
  * reproduces each, the study's error message of a failed one), progress on
- * standard error, the gear with extra assignments, and the folder itself:
+ * standard error, and the folder itself:
  * filled as a temporary sibling, renamed into place when complete. */
 #include <dirent.h>
 #include <errno.h>
@@ -36,91 +36,9 @@ void rep_progress(const rep_ctx *r, const char *fmt, ...) {
   va_end(ap);
 }
 
-
-/* A word as a shell reads it: plain if made of safe characters, else in
- * single quotes (a quote inside written '\''). */
-void rep_cmd_word(rep_cmdline *c, const char *word) {
-  int plain = word[0] != '\0';
-  for (const char *s = word; *s && plain; s++)
-    plain = strchr("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789"
-                   "_-+=.,:/@%^",
-                   *s) != NULL;
-  char buf[1024];
-  size_t n = 0;
-  if (plain) {
-    n = (size_t)snprintf(buf, sizeof buf, "%s", word);
-  } else {
-    buf[n++] = '\'';
-    for (const char *s = word; *s && n + 6 < sizeof buf; s++) {
-      if (*s == '\'') {
-        memcpy(buf + n, "'\\''", 4);
-        n += 4;
-      } else {
-        buf[n++] = *s;
-      }
-    }
-    buf[n++] = '\'';
-    buf[n] = '\0';
-  }
-  if (c->len + n + 2 < sizeof c->text)
-    c->len += (size_t)snprintf(c->text + c->len, sizeof c->text - c->len, "%s%s",
-                               c->len ? " " : "", buf);
-}
-
-void rep_cmd_opt(rep_cmdline *c, const char *opt, const char *value) {
-  rep_cmd_word(c, opt);
-  if (value)
-    rep_cmd_word(c, value);
-}
-
-void rep_cmd_start(const rep_ctx *r, rep_cmdline *c, const char *command) {
-  c->len = 0;
-  c->text[0] = '\0';
-  rep_cmd_word(c, "shimmy");
-  rep_cmd_word(c, command);
-  rep_cmd_opt(c, "--model", r->common->model_name);
-  if (r->common->params_file)
-    rep_cmd_opt(c, "--params", r->common->params_file);
-  for (size_t i = 0; i < r->common->n_sets; i++)
-    rep_cmd_opt(c, "--set", r->common->sets[i]);
-}
-
-void rep_cmd_finish(rep_cmdline *c, const char *stem, int plot) {
-  char name[128];
-  snprintf(name, sizeof name, "%s.csv", stem);
-  rep_cmd_opt(c, "--out", name);
-  if (plot) {
-    snprintf(name, sizeof name, "%s.svg", stem);
-    rep_cmd_opt(c, "--plot", name);
-  }
-}
-
 const char *rep_path(const rep_ctx *r, const char *stem, const char *ext, char *buf, size_t len) {
   snprintf(buf, len, "%s/%s.%s", r->dir, stem, ext);
   return buf;
-}
-
-shm_status rep_params_with(const rep_ctx *r, size_t n_sets, const char *const *sets,
-                           shm_params **out, shm_error *err) {
-  *out = NULL;
-  shm_params *ps = shm_params_create(r->m, err);
-  if (!ps)
-    return err ? err->status : SHM_ENOMEM;
-  shm_status st = SHM_OK;
-  if (r->common->params_file)
-    st = shm_params_load_ini(ps, r->common->params_file, err);
-  for (size_t i = 0; st == SHM_OK && i < r->common->n_sets; i++)
-    st = shm_params_assign(ps, r->common->sets[i], "--set", err);
-  for (size_t i = 0; st == SHM_OK && i < n_sets; i++)
-    st = shm_params_assign(ps, sets[i], "--set", err);
-  if (st == SHM_OK)
-    st = shm_params_finish(ps, err);
-  if (st != SHM_OK) {
-    shm_params_destroy(ps);
-    return st;
-  }
-  *out = ps;
-  return SHM_OK;
 }
 
 static void record(rep_ctx *r, rep_method method, const char *stem, const char *what,
@@ -145,7 +63,7 @@ static void record(rep_ctx *r, rep_method method, const char *stem, const char *
 }
 
 int rep_done(rep_ctx *r, rep_method method, const char *stem, const char *what,
-             const rep_cmdline *cmd, const shm_error *err, double t0) {
+             const cli_cmdline *cmd, const shm_error *err, double t0) {
   record(r, method, stem, what, cmd ? cmd->text : "", err != NULL,
          err ? (err->msg[0] ? err->msg : shm_strerror(err->status)) : "", rep_now() - t0);
   return err != NULL;

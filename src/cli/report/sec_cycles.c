@@ -13,13 +13,24 @@
 
 /* ---- time histories ------------------------------------------------------ */
 
-/* A simulation of the gear (or with `extra_set`) from `init`; a short run
- * (t_end given) is sampled finer. Its figure, or the failure. */
-static shm_history *sim_run(rep_ctx *r, const char *stem, const char *init,
-                            const char *extra_set, const char *t_end, const char *cap) {
-  const char *sets[] = {extra_set};
-  shm_history *h = rep_simulate(r, stem, cap, extra_set ? 1 : 0, sets, init, t_end,
-                                t_end ? "0.0002" : NULL, NULL);
+/* A simulation of the gear (or with parameter ip set to the display value
+ * `set`, ip >= 0) from the first state at x0 (SI); a short run (t_end > 0)
+ * is sampled finer. Its figure, or the failure. */
+static shm_history *sim_run(rep_ctx *r, const char *stem, double x0, long ip, double set,
+                            double t_end, const char *cap) {
+  rep_job job = {.stem = stem, .what = cap, .plot = 1};
+  if (ip >= 0)
+    job.sets[job.n_sets++] = (rep_set){(size_t)ip, set};
+  cli_simulate_options o;
+  shm_history *h = NULL;
+  if (cli_simulate_defaults(r->m, r->ps->value, &o) == CLI_OK) {
+    o.x0[0] = x0;
+    if (t_end > 0) {
+      o.t_end = t_end;
+      o.dt = 0.0002;
+    }
+    h = rep_simulate(r, &job, &o);
+  }
   if (h)
     rep_figure(r, stem, cap);
   else
@@ -32,9 +43,7 @@ void sec_time_histories(rep_ctx *r) {
   FILE *f = r->body;
   rep_progress(r, "section: time histories");
   const char *x0 = r->m->states[0].name;
-  char small[64], large[64], cap[400], kset[64];
-  sec_fmt(small, sizeof small, "%s=0.01", x0);
-  sec_fmt(large, sizeof large, "%s=1", x0);
+  char cap[400];
   const double V = sec_pval(r, r->iV);
   fprintf(f, "<p>The nonlinear model integrated for 4 s (Dormand\u2013Prince 5(4), every "
              "switching surface of the tyre laws located) at the gear's speed V = %g m/s, from a "
@@ -43,15 +52,14 @@ void sec_time_histories(rep_ctx *r) {
           V, x0, x0, r->unstable_at_V ? "unstable" : "stable");
   /* The damped (stable) contrast case of the paper: k = -100 for the nominal gear. */
   if (r->has_k && r->unstable_at_V) {
-    const double kd = r->k < 0 ? 10 * r->k : -100.0;
-    sec_fmt(kset, sizeof kset, "%s=%.10g", sec_pname(r, r->ik), kd);
+    const double kd = rep_round(r->k < 0 ? 10 * r->k : -100.0, 10);
     const int st = sec_max_re_at(r, r->ik, kd) < 0;
     snprintf(cap, sizeof cap,
              "Fig. 7. Stronger damping, k = %g %s (%s at V = %g m/s), from %s0 = 0.01, first "
              "0.5 s: the response %s.",
              kd, sec_punit(r, r->ik), st ? "linearly stable" : "still linearly unstable", V, x0,
              st ? "decays" : "grows");
-    r->res->sim_damped = sim_run(r, "sim_damped", small, kset, "0.5", cap);
+    r->res->sim_damped = sim_run(r, "sim_damped", 0.01, r->ik, kd, 0.5, cap);
     const long ia = shm_model_role(r->m, SHM_ROLE_SLIP_ANGLE);
     const double amax =
         ia < 0 ? NAN
@@ -70,11 +78,11 @@ void sec_time_histories(rep_ctx *r) {
   snprintf(cap, sizeof cap, "Fig. 8. The gear as given%s, from %s0 = 0.01 rad: %s.", kk, x0,
            r->unstable_at_V ? "the motion grows to the limit cycle (from inside)"
                             : "the motion decays");
-  r->res->sim_small = sim_run(r, "sim_small", small, NULL, NULL, cap);
+  r->res->sim_small = sim_run(r, "sim_small", 0.01, -1, 0, 0, cap);
   snprintf(cap, sizeof cap, "Fig. 9. The gear as given%s, from %s0 = 1 rad: %s.", kk, x0,
            r->unstable_at_V ? "the motion shrinks to the same limit cycle (from outside)"
                             : "the motion decays");
-  r->res->sim_large = sim_run(r, "sim_large", large, NULL, NULL, cap);
+  r->res->sim_large = sim_run(r, "sim_large", 1, -1, 0, 0, cap);
   const double a_small = rep_history_max_abs(r->res->sim_small, 1, 3.5);
   const double a_large = rep_history_max_abs(r->res->sim_large, 1, 3.5);
   if (isfinite(a_small) && isfinite(a_large))
@@ -85,6 +93,29 @@ void sec_time_histories(rep_ctx *r) {
 
 /* ---- limit cycles from simulation ---------------------------------------- */
 
+/* Limit cycles over the speeds from v0 (n points) from `starts`, with a warm
+ * chain, and over the k family with `family`; settle_tol 0: the default. */
+static shm_cycles_result *cycles_run(rep_ctx *r, const rep_job *job, double v0, size_t n,
+                                     int starts, int warm, double settle_tol, int family) {
+  shm_cycles_options o;
+  shm_cycles_result *c = NULL;
+  if (cli_cycles_defaults(r->m, r->common->threads, &o) != CLI_OK)
+    return NULL;
+  o.starts = starts;
+  o.warm = warm;
+  if (settle_tol > 0)
+    o.settle_tol = settle_tol;
+  int ok = 1;
+  if (n)
+    ok = rep_sweep_linear(r, job->stem, (size_t)r->iV, v0, r->v_hi, n, &o.sweep[o.n_sweeps++]);
+  if (ok && family)
+    ok = sec_k_family(r, job->stem, &o.sweep[o.n_sweeps++]);
+  if (ok)
+    c = rep_cycles(r, job, &o);
+  for (size_t i = 0; i < o.n_sweeps; i++)
+    shm_sweep_free(&o.sweep[i]);
+  return c;
+}
 
 void sec_limit_cycles(rep_ctx *r) {
   rep_section(r, "limit-cycles", "5. Limit cycles from simulation (Figs. 10\u201311)");
@@ -95,32 +126,32 @@ void sec_limit_cycles(rep_ctx *r) {
   }
   rep_progress(r, "section: limit cycles from simulation");
   const double v0 = fmax(10.0, r->v_lo);
-  char sweep[96];
-  sec_fmt(sweep, sizeof sweep, "%s=%.17g:%.17g:%d", sec_pname(r, r->iV), v0, r->v_hi,
-      sec_npoints(v0, r->v_hi, r->unstable_somewhere ? 2 : 5, r->unstable_somewhere ? 100 : 60));
+  const size_t n = (size_t)sec_npoints(v0, r->v_hi, r->unstable_somewhere ? 2 : 5,
+                                       r->unstable_somewhere ? 100 : 60);
   if (!r->unstable_somewhere) {
     /* Check from large disturbances that nothing else attracts. */
-    shm_cycles_result *t = rep_cycles(r, "limit_cycles_sim",
-                                      "simulations from small and large starts over V", sweep,
-                                      "both", 0, "1e-5", NULL, 0);
+    const rep_job job = {.stem = "limit_cycles_sim",
+                         .what = "simulations from small and large starts over V"};
+    shm_cycles_result *t = cycles_run(r, &job, v0, n, SHM_CYCLES_START_BOTH, 0, 1e-5, 0);
     r->res->cycles = t;
     if (!t) {
       rep_failed(r, "limit_cycles_sim");
       return;
     }
-    size_t n_dec = 0, n_cyc = 0, n = t->n_rows;
-    for (size_t i = 0; i < n; i++) {
+    size_t n_dec = 0, n_cyc = 0;
+    const size_t n_runs = t->n_rows;
+    for (size_t i = 0; i < n_runs; i++) {
       n_dec += t->outcome[i] == SHM_SETTLE_DECAYED;
       n_cyc += t->outcome[i] == SHM_SETTLE_CYCLE;
     }
-    r->n_sim = n;
+    r->n_sim = n_runs;
     r->n_sim_decayed = n_dec;
     char what[700];
-    if (n_dec == n) {
+    if (n_dec == n_runs) {
       snprintf(what, sizeof what,
                "simulated from %s0 = 0.01 and 1 at %zu speeds, all %zu runs decayed to the "
                "straight run (no large-amplitude cycle either).",
-               r->m->states[0].name, n / 2, n);
+               r->m->states[0].name, n_runs / 2, n_runs);
       sec_no_instability_note(r, what);
     } else {
       snprintf(what, sizeof what,
@@ -129,8 +160,8 @@ void sec_limit_cycles(rep_ctx *r) {
                "cycle (a large disturbance that does not die out: subcritical shimmy) and %zu "
                "did not settle in the simulated time (outcome not-settled: a slow transient or "
                "a cycle not yet reached, not a settled value); see the CSV.",
-               r->v_lo, r->v_hi, r->m->states[0].name, n / 2, n_dec, n, n_cyc,
-               n - n_dec - n_cyc);
+               r->v_lo, r->v_hi, r->m->states[0].name, n_runs / 2, n_dec, n_runs, n_cyc,
+               n_runs - n_dec - n_cyc);
       html_note(f, "bad", what);
     }
     rep_data(r, "limit_cycles_sim", NULL);
@@ -141,9 +172,9 @@ void sec_limit_cycles(rep_ctx *r) {
         "from the previous speed's cycle; amplitudes are half the peak-to-peak over the last "
         "cycle. One curve per damping value.</p>\n",
         f);
-  r->res->cycles = rep_cycles(r, "limit_cycles_sim",
-                              "limit-cycle amplitude and frequency over V and k", sweep, "large",
-                              1, "1e-5", r->has_k ? r->k_family_spec : NULL, 1);
+  const rep_job job = {.stem = "limit_cycles_sim",
+                       .what = "limit-cycle amplitude and frequency over V and k", .plot = 1};
+  r->res->cycles = cycles_run(r, &job, v0, n, SHM_CYCLES_START_LARGE, 1, 1e-5, r->has_k);
   if (r->res->cycles)
     rep_figure(r, "limit_cycles_sim",
                "Figs. 10\u201311. Limit-cycle amplitudes of \u03c8 and \u03b1 and the "
@@ -168,19 +199,15 @@ void sec_friction(rep_ctx *r) {
     return;
   }
   rep_progress(r, "section: dry friction");
-  const char *x0 = r->m->states[0].name;
-  char small[64], large[64];
-  sec_fmt(small, sizeof small, "%s=0.01", x0);
-  sec_fmt(large, sizeof large, "%s=1", x0);
-  shm_history_free(sim_run(r, "friction_small", small, NULL, NULL,
+  shm_history_free(sim_run(r, "friction_small", 0.01, -1, 0, 0,
                            "Dry friction: from a small disturbance (inside the inner cycle the "
                            "motion sticks)."));
-  shm_history_free(sim_run(r, "friction_large", large, NULL, NULL,
+  shm_history_free(sim_run(r, "friction_large", 1, -1, 0, 0,
                            "Dry friction: from a large disturbance (outside the inner cycle: "
                            "shimmy)."));
-  shm_cycles_result *c = rep_cycles(r, "friction_cycles",
-                                    "where small and large starts end with dry friction", NULL,
-                                    "both", 0, NULL, NULL, 0);
+  const rep_job job = {.stem = "friction_cycles",
+                       .what = "where small and large starts end with dry friction"};
+  shm_cycles_result *c = cycles_run(r, &job, 0, 0, SHM_CYCLES_START_BOTH, 0, 0, 0);
   if (c)
     rep_data(r, "friction_cycles", "(bistable = 1: small and large disturbances end "
                                    "differently)");
@@ -214,8 +241,23 @@ void sec_landing(rep_ctx *r) {
   rep_progress(r, "section: landing run");
   const struct shm_model_ext *ext = r->m->ext;
   const char *vars = ext ? ext->scenario_plot_vars : NULL;
-  shm_history *h = rep_simulate(r, "landing_run", "the landing run, V and Fz varying with time",
-                                0, NULL, NULL, "1", NULL, vars);
+  const rep_job job = {.stem = "landing_run",
+                       .what = "the landing run, V and Fz varying with time", .plot = 1};
+  cli_simulate_options o;
+  shm_history *h = NULL;
+  if (cli_simulate_defaults(r->m, r->ps->value, &o) == CLI_OK) {
+    o.t_end = 1;
+    /* The model's figure variables: states and outputs by name. */
+    char buf[256];
+    snprintf(buf, sizeof buf, "%s", vars ? vars : "");
+    for (char *tok = strtok(buf, ","); tok && o.n_plot_vars < 16; tok = strtok(NULL, ",")) {
+      const long ks = shm_model_state_index(r->m, tok), ko = shm_model_output_index(r->m, tok);
+      if (ks >= 0 || ko >= 0)
+        o.plot_var[o.n_plot_vars++] =
+            ks >= 0 ? 1 + (size_t)ks : 1 + r->m->n_states + (size_t)ko;
+    }
+    h = rep_simulate(r, &job, &o);
+  }
   const int ok = h != NULL;
   shm_history_free(h);
   if (ok) {

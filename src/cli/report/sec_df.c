@@ -12,6 +12,31 @@
 
 /* ---- describing functions ------------------------------------------------ */
 
+/* Harmonic balance over the speed range (about `step` apart, at most max
+ * points), over the k family with `family`, with the polynomial
+ * describing functions with `poly`, compared with simulation (settle
+ * tolerance 1e-5) with `compare`. */
+static shm_df_result *df_run(rep_ctx *r, const rep_job *job, double step, int max, int family,
+                             int poly, int compare) {
+  shm_df_options o = cli_df_defaults(r->common->threads);
+  shm_sweep dim[2];
+  memset(dim, 0, sizeof dim);
+  shm_df_result *d = NULL;
+  o.n_sweeps = 1;
+  o.sweeps = dim;
+  o.family = family ? &dim[1] : NULL;
+  o.approx = poly ? SHM_DF_APPROX_POLY : SHM_DF_APPROX_EXACT;
+  o.compare_sim = compare;
+  o.settle.settle_tol = compare ? 1e-5 : o.settle.settle_tol;
+  if (sec_speed_sweep(r, job->stem, step, max, &dim[0]) &&
+      (!family || sec_k_family(r, job->stem, &dim[1])) &&
+      (!compare || cli_default_ode(r->m, NULL, &o.method, &o.ode) == CLI_OK))
+    d = rep_df(r, job, &o);
+  shm_sweep_free(&dim[0]);
+  shm_sweep_free(&dim[1]);
+  return d;
+}
+
 void sec_describing(rep_ctx *r) {
   rep_section(r, "df", "6. Describing functions and the limit cycles they predict "
                        "(Figs. 13\u201316)");
@@ -30,13 +55,11 @@ void sec_describing(rep_ctx *r) {
         "describing functions, and the paper's route: polynomial fits in A (degree 2, over "
         "the amplitudes of interest).</p>\n",
         f);
-  char sweep[96], lo[40], hi[40];
-  sec_num(lo, sizeof lo, r->v_lo);
-  sec_num(hi, sizeof hi, r->v_hi);
-  const char *fam = r->has_k ? r->k_family_spec : NULL;
   if (!r->unstable_somewhere) {
-    shm_df_result *fn = rep_df(r, "df_functions", "the describing functions and their fits",
-                               NULL, NULL, 0, NULL, 1);
+    const shm_df_options o = cli_df_defaults(r->common->threads);
+    const rep_job fn_job = {.stem = "df_functions",
+                            .what = "the describing functions and their fits", .plot = 1};
+    shm_df_result *fn = rep_df(r, &fn_job, &o);
     if (fn)
       rep_figure(r, "df_functions",
                  "Fig. 14. The describing functions of the tyre laws (exact) and their "
@@ -44,10 +67,9 @@ void sec_describing(rep_ctx *r) {
     else
       rep_failed(r, "df_functions");
     shm_df_free(fn);
-    snprintf(sweep, sizeof sweep, "%s=%s:%s:%d", sec_pname(r, r->iV), lo, hi,
-             sec_npoints(r->v_lo, r->v_hi, 1, 200));
-    shm_df_result *d = rep_df(r, "df_exact", "harmonic balance over V at the gear's parameters",
-                              sweep, NULL, 0, NULL, 0);
+    const rep_job job = {.stem = "df_exact",
+                         .what = "harmonic balance over V at the gear's parameters"};
+    shm_df_result *d = df_run(r, &job, 1, 200, 0, 0, 0);
     r->res->df_exact = d;
     if (!d) {
       rep_failed(r, "df_exact");
@@ -69,11 +91,11 @@ void sec_describing(rep_ctx *r) {
     rep_data(r, "df_exact", NULL);
     return;
   }
-  snprintf(sweep, sizeof sweep, "%s=%s:%s:%d", sec_pname(r, r->iV), lo, hi,
-           sec_npoints(r->v_lo, r->v_hi, 5, 60));
-  r->res->df_exact = rep_df(r, "df_exact",
-                            "exact describing functions, cycles over V and k, with simulation",
-                            sweep, fam, 0, "1e-5", 1);
+  const rep_job exact_job = {
+      .stem = "df_exact",
+      .what = "exact describing functions, cycles over V and k, with simulation",
+      .plot = 1};
+  r->res->df_exact = df_run(r, &exact_job, 5, 60, r->has_k, 0, 1);
   if (r->res->df_exact)
     rep_figure(r, "df_exact",
                "Figs. 14\u201316. The describing functions and their fits (Fig. 14); frequency "
@@ -82,12 +104,11 @@ void sec_describing(rep_ctx *r) {
                "reached by simulation.");
   else
     rep_failed(r, "df_exact");
-  snprintf(sweep, sizeof sweep, "%s=%s:%s:%d", sec_pname(r, r->iV), lo, hi,
-           sec_npoints(r->v_lo, r->v_hi, 1, 200));
-  r->res->df_poly =
-      rep_df(r, "df_poly",
-             "polynomial describing functions (the paper's closed form), over V and k", sweep,
-             fam, 1, NULL, 1);
+  const rep_job poly_job = {
+      .stem = "df_poly",
+      .what = "polynomial describing functions (the paper's closed form), over V and k",
+      .plot = 1};
+  r->res->df_poly = df_run(r, &poly_job, 1, 200, r->has_k, 1, 0);
   if (r->res->df_poly)
     rep_figure(r, "df_poly",
                "Figs. 15\u201316 as in the paper: the same with the polynomial fits of the "
@@ -113,18 +134,26 @@ void sec_continuation(rep_ctx *r) {
         "multipliers for their stability and fold (LP), period-doubling (PD) and torus (NS) "
         "tests. Stable solid, unstable dashed.</p>\n",
         f);
-  char param[96], uz[96] = "", lo[40], hi[40];
-  const double uzv[] = {30, 50, 70, 90};
-  for (size_t i = 0; i < 4; i++)
-    if (uzv[i] > r->v_lo && uzv[i] < r->v_hi)
-      snprintf(uz + strlen(uz), sizeof uz - strlen(uz), "%s%g", uz[0] ? "," : "", uzv[i]);
-  snprintf(param, sizeof param, "%s=%s:%s", sec_pname(r, r->iV), sec_num(lo, sizeof lo, r->v_lo),
-           sec_num(hi, sizeof hi, r->v_hi));
+  shm_continue_options o;
+  if (cli_continue_defaults(r->m, r->common->threads, &o) != CLI_OK) {
+    rep_failed(r, "continuation");
+    return;
+  }
+  o.param = (size_t)r->iV;
+  o.lo = shm_param_to_si(r->m, o.param, r->v_lo);
+  o.hi = shm_param_to_si(r->m, o.param, r->v_hi);
   /* No Hopf point in range: the equilibria alone. */
-  const int cycles = r->unstable_somewhere;
-  shm_continue_result *c =
-      rep_continue(r, "continuation", "equilibria, Hopf points and cycles over V", param, NULL,
-                   cycles && uz[0] ? uz : NULL, cycles, 1);
+  o.cycles = r->unstable_somewhere;
+  /* User points (UZ) at round speeds inside the range. */
+  const double uzv[] = {30, 50, 70, 90};
+  double uz[4];
+  for (size_t i = 0; i < 4; i++)
+    if (o.cycles && uzv[i] > r->v_lo && uzv[i] < r->v_hi)
+      uz[o.cont.n_uz++] = shm_param_to_si(r->m, o.param, uzv[i]);
+  o.cont.uz = o.cont.n_uz ? uz : NULL;
+  const rep_job job = {.stem = "continuation",
+                       .what = "equilibria, Hopf points and cycles over V", .plot = 1};
+  shm_continue_result *c = rep_continue(r, &job, &o);
   r->res->cont = c;
   if (!c) {
     rep_failed(r, "continuation");
@@ -178,11 +207,16 @@ void sec_continuation(rep_ctx *r) {
                "orbits against V at the gear's parameters; stable solid, unstable dashed.");
   }
   if (r->has_k && r->unstable_somewhere) {
-    char p2[96], kl[40];
-    const double klo = fmin(-60.0, 1.5 * r->k);
-    snprintf(p2, sizeof p2, "%s=%s:0", sec_pname(r, r->ik), sec_num(kl, sizeof kl, klo));
-    r->res->hopf = rep_continue(r, "hopf_curve", "the Hopf curve in the (V, k) plane", param, p2,
-                                NULL, 1, 1);
+    o.has_param2 = 1;
+    o.param2 = (size_t)r->ik;
+    o.lo2 = shm_param_to_si(r->m, o.param2, fmin(-60.0, 1.5 * r->k));
+    o.hi2 = shm_param_to_si(r->m, o.param2, 0.0);
+    o.cycles = 1;
+    o.cont.n_uz = 0;
+    o.cont.uz = NULL;
+    const rep_job hopf_job = {.stem = "hopf_curve", .what = "the Hopf curve in the (V, k) plane",
+                              .plot = 1};
+    r->res->hopf = rep_continue(r, &hopf_job, &o);
     if (r->res->hopf)
       rep_figure(r, "hopf_curve",
                  "The Hopf point continued in (V, k): the stability boundary by a third "

@@ -54,15 +54,14 @@ static void describe_crossings(rep_ctx *r) {
 
 static void damping_needed(rep_ctx *r) {
   FILE *f = r->body;
-  char range[96], solve[96], lo[40], hi[40], kl[40];
   const double klo = fmin(-200.0, 4.0 * r->k);
-  snprintf(range, sizeof range, "%s=%s:%s", sec_pname(r, r->iV), sec_num(lo, sizeof lo, r->v_lo),
-           sec_num(hi, sizeof hi, r->v_hi));
-  snprintf(solve, sizeof solve, "%s=%s:50", sec_pname(r, r->ik), sec_num(kl, sizeof kl, klo));
-  shm_critical_result *d =
-      rep_critical(r, "damping_needed",
-                   "the damping k that keeps the gear stable over the speed range", 0, NULL,
-                   NULL, range, solve);
+  shm_critical_options o =
+      cli_critical_defaults(SHM_CRITICAL_REQUIRE_STABLE, r->common->threads);
+  sec_axis(r, r->iV, r->v_lo, r->v_hi, &o.require_param, &o.require_lo, &o.require_hi);
+  sec_axis(r, r->ik, klo, 50, &o.param, &o.lo, &o.hi);
+  const rep_job job = {.stem = "damping_needed",
+                       .what = "the damping k that keeps the gear stable over the speed range"};
+  shm_critical_result *d = rep_critical(r, &job, &o);
   r->res->damping = d;
   fputs("<h3>Damping needed up to the highest speed</h3>\n", f);
   if (!d) {
@@ -122,13 +121,13 @@ void sec_linear(rep_ctx *r) {
         "positive real part means the straight run is unstable: shimmy starts from any small "
         "disturbance.</p>\n",
         f);
-  char sweep[96], sweep2[96], range[96], lo[40], hi[40];
-  sec_num(lo, sizeof lo, r->v_lo);
-  sec_num(hi, sizeof hi, r->v_hi);
-  snprintf(sweep, sizeof sweep, "%s=%s:%s:%d", sec_pname(r, r->iV), lo, hi,
-           sec_npoints(r->v_lo, r->v_hi, 0.5, 401));
-  const char *s1[] = {sweep};
-  shm_eig_sweep_result *e = rep_eig(r, "eig_vs_V", "eigenvalues against V", 0, NULL, 1, s1, 1);
+  shm_eig_sweep_options eo = cli_eig_defaults(r->common->threads);
+  const rep_job eig_job = {.stem = "eig_vs_V", .what = "eigenvalues against V", .plot = 1};
+  eo.n_sweeps = 1;
+  shm_eig_sweep_result *e = sec_speed_sweep(r, eig_job.stem, 0.5, 401, &eo.sweep[0])
+                                ? rep_eig(r, &eig_job, &eo)
+                                : NULL;
+  shm_sweep_free(&eo.sweep[0]);
   r->res->eig_V = e;
   r->unstable_somewhere = 0;
   if (e) {
@@ -147,10 +146,11 @@ void sec_linear(rep_ctx *r) {
   }
 
   /* Critical speeds. */
-  snprintf(range, sizeof range, "%s=%s:%s", sec_pname(r, r->iV), lo, hi);
-  shm_critical_result *c = rep_critical(r, "critical_speeds",
-                                        "critical speeds (crossings of the imaginary axis)", 0,
-                                        NULL, range, NULL, NULL);
+  shm_critical_options co = cli_critical_defaults(SHM_CRITICAL_CROSSINGS, r->common->threads);
+  sec_axis(r, r->iV, r->v_lo, r->v_hi, &co.param, &co.lo, &co.hi);
+  const rep_job crit_job = {.stem = "critical_speeds",
+                            .what = "critical speeds (crossings of the imaginary axis)"};
+  shm_critical_result *c = rep_critical(r, &crit_job, &co);
   r->res->crit = c;
   fputs("<h3>Critical speeds</h3>\n", f);
   r->n_crit = 0;
@@ -171,12 +171,15 @@ void sec_linear(rep_ctx *r) {
   r->unstable_at_V = sec_max_re_at(r, r->iV, sec_pval(r, r->iV)) > 0;
 
   if (r->has_e) {
-    snprintf(sweep, sizeof sweep, "%s=%s:%s:%d", sec_pname(r, r->iV), lo, hi,
-             sec_npoints(r->v_lo, r->v_hi, 1.0, 121));
-    snprintf(sweep2, sizeof sweep2, "%s=-0.5:0.5:101", sec_pname(r, r->ie));
-    const char *s2[] = {sweep, sweep2};
-    r->res->eig_Ve =
-        rep_eig(r, "eig_V_e", "unstable region in the V-e plane", 0, NULL, 2, s2, 1);
+    shm_eig_sweep_options o2 = cli_eig_defaults(r->common->threads);
+    const rep_job job = {.stem = "eig_V_e", .what = "unstable region in the V-e plane",
+                         .plot = 1};
+    o2.n_sweeps = 2;
+    if (sec_speed_sweep(r, job.stem, 1.0, 121, &o2.sweep[0]) &&
+        rep_sweep_linear(r, job.stem, (size_t)r->ie, -0.5, 0.5, 101, &o2.sweep[1]))
+      r->res->eig_Ve = rep_eig(r, &job, &o2);
+    for (size_t s = 0; s < 2; s++)
+      shm_sweep_free(&o2.sweep[s]);
     if (r->res->eig_Ve)
       rep_figure(r, "eig_V_e",
                  "Fig. 3b. Largest real part of the eigenvalues over the (V, e) plane, the "
@@ -190,12 +193,26 @@ void sec_linear(rep_ctx *r) {
 
 /* ---- stability boundaries ------------------------------------------------ */
 
-static shm_boundary_study_result *boundary_run(rep_ctx *r, const char *stem, const char *y,
-                                               const char *family, const char *cap) {
-  char x[96], lo[40], hi[40];
-  snprintf(x, sizeof x, "%s=%s:%s", sec_pname(r, r->iV), sec_num(lo, sizeof lo, r->v_lo),
-           sec_num(hi, sizeof hi, r->v_hi));
-  shm_boundary_study_result *b = rep_boundary(r, stem, cap, x, y, family, 0, 1);
+/* The boundaries over (V, y) for the family values (display units, to 10
+ * digits) of parameter fp. */
+static shm_boundary_study_result *boundary_run(rep_ctx *r, const char *stem, long iy,
+                                               double y_lo, double y_hi, long fp, size_t n_fam,
+                                               const double *fam, const char *cap) {
+  shm_boundary_study_options o = cli_boundary_defaults(r->common->threads);
+  o.x = (size_t)r->iV;
+  o.x_lo = shm_param_to_si(r->m, o.x, r->v_lo);
+  o.x_hi = shm_param_to_si(r->m, o.x, r->v_hi);
+  o.y = (size_t)iy;
+  o.y_lo = shm_param_to_si(r->m, o.y, y_lo);
+  o.y_hi = shm_param_to_si(r->m, o.y, y_hi);
+  double si[8];
+  for (size_t i = 0; i < n_fam; i++)
+    si[i] = shm_param_to_si(r->m, (size_t)fp, rep_round(fam[i], 10));
+  o.family_param = (size_t)fp;
+  o.n_family = n_fam;
+  o.family = si;
+  const rep_job job = {.stem = stem, .what = cap, .plot = 1};
+  shm_boundary_study_result *b = rep_boundary(r, &job, &o);
   if (b)
     rep_figure(r, stem, cap);
   else
@@ -217,32 +234,24 @@ void sec_boundaries(rep_ctx *r) {
         "ticks point to the unstable side. One curve set per value of a third parameter (the "
         "family), around the gear's own value.</p>\n",
         f);
-  char y[96], fam[160], kl[40];
   if (r->has_e && r->has_c) {
-    const double c = sec_pval(r, r->ic);
-    snprintf(y, sizeof y, "%s=-0.5:0.5", sec_pname(r, r->ie));
-    snprintf(fam, sizeof fam, "%s=%.10g,%.10g,%.10g", sec_pname(r, r->ic), 0.5 * c, c, 1.5 * c);
-    r->res->bnd_Ve_c = boundary_run(r, "boundary_V_e_c", y, fam,
+    const double c = sec_pval(r, r->ic), fam[] = {0.5 * c, c, 1.5 * c};
+    r->res->bnd_Ve_c = boundary_run(r, "boundary_V_e_c", r->ie, -0.5, 0.5, r->ic, 3, fam,
                                     "Fig. 4. Stability boundaries in the (V, e) plane, family c "
                                     "(torsional stiffness).");
   }
   const double klo = fmin(-60.0, 1.5 * r->k);
-  snprintf(y, sizeof y, "%s=%s:10", sec_pname(r, r->ik), sec_num(kl, sizeof kl, klo));
   if (r->has_sigma) {
-    const double s = sec_pval(r, r->isigma);
-    snprintf(fam, sizeof fam, "%s=%.10g,%.10g,%.10g,%.10g,%.10g", sec_pname(r, r->isigma), s / 6,
-             s / 3, 2 * s / 3, s, 4 * s / 3);
+    const double s = sec_pval(r, r->isigma), fam[] = {s / 6, s / 3, 2 * s / 3, s, 4 * s / 3};
     r->res->bnd_Vk_sigma =
-        boundary_run(r, "boundary_V_k_sigma", y, fam,
+        boundary_run(r, "boundary_V_k_sigma", r->ik, klo, 10, r->isigma, 5, fam,
                      "Fig. 5. Stability boundaries in the (V, k) plane, family \u03c3 (relaxation "
                      "length): stable below each curve.");
   }
   if (r->has_Fz) {
-    const double fz = sec_pval(r, r->iFz);
-    snprintf(fam, sizeof fam, "%s=%.10g,%.10g,%.10g,%.10g", sec_pname(r, r->iFz), 0.5 * fz, fz,
-             1.5 * fz, 2 * fz);
+    const double fz = sec_pval(r, r->iFz), fam[] = {0.5 * fz, fz, 1.5 * fz, 2 * fz};
     r->res->bnd_Vk_Fz =
-        boundary_run(r, "boundary_V_k_Fz", y, fam,
+        boundary_run(r, "boundary_V_k_Fz", r->ik, klo, 10, r->iFz, 4, fam,
                      "Fig. 6. Stability boundaries in the (V, k) plane, family Fz (vertical "
                      "force; kappa follows Fz).");
   }

@@ -17,6 +17,7 @@
 #include <string.h>
 
 #include "sections.h"
+#include "shimmy/study_boundary.h"
 #include "shimmy/linear.h"
 
 const char *sec_fmt(char *buf, size_t len, const char *f, ...) {
@@ -30,6 +31,26 @@ const char *sec_fmt(char *buf, size_t len, const char *f, ...) {
 /* The gear's value of parameter i (display units); NAN for i < 0. */
 double sec_pval(const rep_ctx *r, long i) {
   return i < 0 ? NAN : shm_param_to_display(r->m, (size_t)i, r->ps->value[i]);
+}
+
+void sec_axis(const rep_ctx *r, long i, double lo, double hi, size_t *param, double *lo_si,
+              double *hi_si) {
+  *param = (size_t)i;
+  *lo_si = shm_param_to_si(r->m, *param, lo);
+  *hi_si = shm_param_to_si(r->m, *param, hi);
+  shm_boundary_clip_axis(r->m, *param, lo_si, hi_si);
+}
+
+int sec_speed_sweep(rep_ctx *r, const char *stem, double step, int max, shm_sweep *sw) {
+  return rep_sweep_linear(r, stem, (size_t)r->iV, r->v_lo, r->v_hi,
+                          (size_t)sec_npoints(r->v_lo, r->v_hi, step, max), sw);
+}
+
+int sec_k_family(rep_ctx *r, const char *stem, shm_sweep *sw) {
+  double k[sizeof r->k_family / sizeof r->k_family[0]];
+  for (size_t i = 0; i < r->n_k_family; i++)
+    k[i] = rep_round(r->k_family[i], 10);
+  return rep_sweep_list(r, stem, (size_t)r->ik, r->n_k_family, k, sw);
 }
 
 const char *sec_punit(const rep_ctx *r, long i) { return i < 0 ? "" : r->m->params[i].unit; }
@@ -103,9 +124,9 @@ void sec_no_instability_note(rep_ctx *r, const char *what) {
 void sec_parameters(rep_ctx *r) {
   rep_section(r, "parameters", "1. The gear");
   FILE *f = r->body;
-  rep_cmdline cmd;
-  rep_cmd_start(r, &cmd, "params");
-  rep_cmd_finish(&cmd, "parameters", 0);
+  cli_cmdline cmd;
+  cli_cmd_start(&cmd, r->common, "params");
+  cli_cmd_outputs(&cmd, "parameters", 0);
   const double t0 = rep_now();
   char path[1400];
   shm_error err;

@@ -18,6 +18,16 @@ const char *sec_fmt(char *buf, size_t len, const char *f, ...)
 double sec_pval(const rep_ctx *r, long i);
 const char *sec_punit(const rep_ctx *r, long i);
 const char *sec_pname(const rep_ctx *r, long i);
+/* The range [lo, hi] of parameter i (display units, i >= 0) as SI ends,
+ * an end on an open bound of its valid range moved inside as the command
+ * line's axes are (shm_boundary_clip_axis). */
+void sec_axis(const rep_ctx *r, long i, double lo, double hi, size_t *param, double *lo_si,
+              double *hi_si);
+/* The speed sweep over the report's range with about `step` spacing (at
+ * most max points), and the sweep of the k family (r->k_family to 10
+ * digits): 1, or 0 with the failure recorded under stem. */
+int sec_speed_sweep(rep_ctx *r, const char *stem, double step, int max, shm_sweep *sw);
+int sec_k_family(rep_ctx *r, const char *stem, shm_sweep *sw);
 /* A number as the command line takes it: the shortest text that reads back
  * as the same double. */
 const char *sec_num(char *buf, size_t len, double v);

@@ -261,12 +261,18 @@ static void methods_linear(rep_ctx *r, vtable *v) {
     SETF(w->tol, "< 0.01 N m s/rad");
   }
   if (b && shm_model_closed_boundary(r->m, (size_t)r->iV, (size_t)r->ik)) {
-    char x[96], y[96];
-    snprintf(x, sizeof x, "%s=%.17g:%.17g", r->m->params[r->iV].name, r->v_lo, r->v_hi);
-    snprintf(y, sizeof y, "%s=%.17g:10", r->m->params[r->ik].name, fmin(-60.0, 1.5 * r->k));
-    shm_boundary_study_result *c =
-        rep_boundary(r, "boundary_closed_form",
-                     "validation: the model's closed-form (V, k) boundary", x, y, NULL, 181, 0);
+    shm_boundary_study_options o = cli_boundary_defaults(r->common->threads);
+    o.x = (size_t)r->iV;
+    o.x_lo = shm_param_to_si(r->m, o.x, r->v_lo);
+    o.x_hi = shm_param_to_si(r->m, o.x, r->v_hi);
+    o.y = (size_t)r->ik;
+    o.y_lo = shm_param_to_si(r->m, o.y, fmin(-60.0, 1.5 * r->k));
+    o.y_hi = shm_param_to_si(r->m, o.y, 10.0);
+    o.closed_form = 1;
+    o.closed_points = 181;
+    const rep_job job = {.stem = "boundary_closed_form",
+                         .what = "validation: the model's closed-form (V, k) boundary"};
+    shm_boundary_study_result *c = rep_boundary(r, &job, &o);
     if (c) {
       double worst = 0;
       size_t n = 0;
