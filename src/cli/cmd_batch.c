@@ -8,243 +8,8 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "batch_cli.h"
 #include "boundary_cli.h"
-#include "shimmy/sample.h"
-#include "plot_ranking.h"
-#include "shimmy/study_batch.h"
-
-#define MAX_COLS 64
-
-typedef struct {
-  size_t n_rows, n_cols;
-  size_t col[MAX_COLS];
-  double *value;    /* [n_rows * n_cols] display, NAN empty or bad */
-  char **id;        /* [n_rows] */
-  char **bad;       /* [n_rows] the first bad cell's message, or NULL */
-} gear_table;
-
-static void table_free(gear_table *t) {
-  for (size_t i = 0; i < t->n_rows; i++) {
-    free(t->id[i]);
-    free(t->bad[i]);
-  }
-  free(t->id);
-  free(t->bad);
-  free(t->value);
-}
-
-/* Split a line at commas (no quoting in a gear file) into f[], trimming blanks. */
-static size_t split(char *line, char **f, size_t max) {
-  size_t n = 0;
-  for (char *p = line, *tok; n < max && (tok = strsep(&p, ",")) != NULL;) {
-    while (*tok == ' ' || *tok == '\t')
-      tok++;
-    char *e = tok + strlen(tok);
-    while (e > tok && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r' || e[-1] == '\n'))
-      *--e = '\0';
-    f[n++] = tok;
-  }
-  return n;
-}
-
-/* --gears FILE: a header of parameter names (and an optional id column),
- * then a gear a row. Bad cells mark their row (reported later by row and
- * column), a bad header stops with exit 2. */
-static int read_gears(const shm_model *m, const char *path, gear_table *t) {
-  memset(t, 0, sizeof *t);
-  FILE *f = fopen(path, "r");
-  if (!f)
-    return cli_error(CLI_USAGE, "--gears %s: cannot open (%s)", path, strerror(errno));
-  char line[8192];
-  char *fld[MAX_COLS + 1];
-  long id_col = -1;
-  size_t n_fields = 0, lineno = 0, cap = 0;
-  int rc = CLI_OK, have_header = 0;
-  while (rc == CLI_OK && fgets(line, sizeof line, f)) {
-    lineno++;
-    if (line[0] == '#' || strspn(line, " \t\r\n") == strlen(line))
-      continue;
-    const size_t n = split(line, fld, MAX_COLS + 1);
-    if (!have_header) {
-      if (n > MAX_COLS) {
-        rc = cli_error(CLI_USAGE, "--gears %s: at most %d columns", path, MAX_COLS);
-        break;
-      }
-      n_fields = n;
-      for (size_t j = 0; j < n && rc == CLI_OK; j++) {
-        if (strcmp(fld[j], "id") == 0 && id_col < 0) {
-          id_col = (long)j;
-          continue;
-        }
-        size_t idx;
-        shm_error err;
-        if (shm_params_lookup(m, fld[j], "--gears", &idx, &err) != SHM_OK)
-          rc = cli_error(CLI_USAGE, "%s: line %zu, column %zu: %s", path, lineno, j + 1, err.msg);
-        else
-          t->col[t->n_cols++] = idx;
-      }
-      have_header = 1;
-      continue;
-    }
-    if (t->n_rows == cap) {
-      cap = cap ? 2 * cap : 64;
-      double *nv = realloc(t->value, cap * (t->n_cols ? t->n_cols : 1) * sizeof *nv);
-      char **ni = realloc(t->id, cap * sizeof *ni), **nb = ni ? realloc(t->bad, cap * sizeof *nb) : NULL;
-      if (nv)
-        t->value = nv;
-      if (ni)
-        t->id = ni;
-      if (nb)
-        t->bad = nb;
-      if (!nv || !ni || !nb) {
-        rc = cli_error(CLI_FAIL, "--gears %s: out of memory", path);
-        break;
-      }
-    }
-    const size_t i = t->n_rows++;
-    char msg[400] = "";
-    char num[32];
-    snprintf(num, sizeof num, "%zu", i + 1);
-    t->id[i] = strdup(id_col >= 0 && (size_t)id_col < n ? fld[id_col] : num);
-    if (n != n_fields)
-      snprintf(msg, sizeof msg, "%zu fields, the header has %zu (line %zu)", n, n_fields,
-               lineno);
-    for (size_t j = 0, c = 0; j < n_fields; j++) {
-      if ((long)j == id_col)
-        continue;
-      double v = NAN;
-      if (j < n && fld[j][0] && shm_parse_double(fld[j], &v) != 0 && !msg[0]) {
-        snprintf(msg, sizeof msg, "column %s: '%s' is not a number (line %zu)",
-                 m->params[t->col[c]].name, fld[j], lineno);
-        v = NAN;
-      }
-      t->value[i * t->n_cols + c++] = v;
-    }
-    t->bad[i] = msg[0] ? strdup(msg) : NULL;
-  }
-  fclose(f);
-  if (rc == CLI_OK && t->n_rows == 0)
-    rc = cli_error(CLI_USAGE, "--gears %s: no gears (a header line, then a gear a row)", path);
-  return rc;
-}
-
-/* --sample N --dist ...: the sampled values as a gear table. */
-static int sample_gears(const shm_model *m, const cli_args *args, long n, gear_table *t,
-                        shm_dist *dist, size_t *n_dist) {
-  memset(t, 0, sizeof *t);
-  *n_dist = 0;
-  shm_error err;
-  for (size_t a = 0; a < args->n; a++) {
-    if (strcmp(args->name[a], "dist") != 0)
-      continue;
-    if (*n_dist == MAX_COLS)
-      return cli_error(CLI_USAGE, "--dist: at most %d", MAX_COLS);
-    if (shm_dist_parse(m, args->value[a], "--dist", &dist[*n_dist], &err) != SHM_OK)
-      return cli_report(&err);
-    t->col[*n_dist] = dist[*n_dist].param;
-    ++*n_dist;
-  }
-  if (*n_dist == 0)
-    return cli_error(CLI_USAGE, "batch: --sample needs at least one --dist NAME=KIND:A:B");
-  long seed = 1;
-  int rc = cli_get_long(args, "seed", 1, 0, 0x7fffffffffffffffL, &seed);
-  if (rc != CLI_OK)
-    return rc;
-  t->n_rows = (size_t)n;
-  t->n_cols = *n_dist;
-  t->value = malloc((size_t)n * *n_dist * sizeof *t->value);
-  t->id = calloc((size_t)n, sizeof *t->id);
-  t->bad = calloc((size_t)n, sizeof *t->bad);
-  if (!t->value || !t->id || !t->bad)
-    return cli_error(CLI_FAIL, "batch: out of memory");
-  if (shm_sample_draw(dist, *n_dist, (size_t)n, (uint64_t)seed, cli_get(args, "lhs") != NULL,
-                      t->value, &err) != SHM_OK)
-    return cli_report(&err);
-  for (size_t i = 0; i < (size_t)n; i++) {
-    char num[32];
-    snprintf(num, sizeof num, "%zu", i + 1);
-    t->id[i] = strdup(num);
-  }
-  return CLI_OK;
-}
-
-typedef struct {
-  shm_csv *csv;
-  const shm_params *ps;
-  const shm_batch_options *o;
-  const char *const *ids;
-} stream_ctx;
-
-static int stream_gear(void *user, const shm_batch_result *r, size_t gear) {
-  stream_ctx *s = user;
-  shm_batch_csv_gear(s->csv, r, s->ps, s->o, s->ids, gear);
-  return 0;
-}
-
-/* The head this run writes, as text (for --resume's check). */
-static char *head_text(const shm_batch_result *r, const shm_params *ps,
-                       const shm_batch_options *o, size_t *len) {
-  char *buf = NULL;
-  FILE *mem = open_memstream(&buf, len);
-  if (!mem)
-    return NULL;
-  shm_error err;
-  shm_csv *csv = shm_csv_open_stream(mem, &err);
-  if (csv) {
-    shm_batch_csv_head(csv, r, ps, o);
-    shm_csv_close(csv, &err);
-  }
-  fclose(mem);
-  return buf;
-}
-
-/* --resume: the rows of FILE.part already written after a head equal to
- * this run's; the file is cut after the last whole row. */
-static int resume_rows(const char *part, const char *head, size_t head_len, size_t n_gears,
-                       size_t *done) {
-  *done = 0;
-  FILE *f = fopen(part, "r");
-  if (!f)
-    return CLI_OK; /* nothing to resume: start afresh */
-  char *text = NULL;
-  size_t cap = 0, len = 0;
-  for (;;) {
-    if (len + 65536 > cap) {
-      char *nt = realloc(text, cap = 2 * cap + 65536);
-      if (!nt) {
-        free(text);
-        fclose(f);
-        return cli_error(CLI_FAIL, "--resume: out of memory");
-      }
-      text = nt;
-    }
-    const size_t got = fread(text + len, 1, cap - len, f);
-    len += got;
-    if (got == 0)
-      break;
-  }
-  fclose(f);
-  int rc = CLI_OK;
-  if (len < head_len || memcmp(text, head, head_len) != 0) {
-    rc = cli_error(CLI_USAGE, "--resume: %s was written by a different run (its provenance, "
-                              "settings or columns differ): remove it or leave out --resume",
-                   part);
-  } else {
-    size_t end = head_len;
-    for (size_t k = head_len; k < len; k++)
-      if (text[k] == '\n') {
-        ++*done;
-        end = k + 1;
-      }
-    if (*done > n_gears)
-      rc = cli_error(CLI_USAGE, "--resume: %s has more rows than there are gears", part);
-    else if (truncate(part, (off_t)end) != 0)
-      rc = cli_error(CLI_FAIL, "--resume: %s: cannot cut the partial row (%s)", part,
-                     strerror(errno));
-  }
-  free(text);
-  return rc;
-}
 
 static int parse_speeds(const shm_model *m, size_t vp, const char *s, shm_batch_options *o) {
   char buf[1024];
@@ -319,9 +84,9 @@ static int run_batch(const cli_common *common, const cli_args *args) {
   const char *gears = cli_get(args, "gears"), *summary = cli_get(args, "summary");
   long n_sample = 0;
   rc = cli_get_long(args, "sample", 0, 0, 100000000, &n_sample);
-  gear_table t;
+  batch_gears t;
   memset(&t, 0, sizeof t);
-  shm_dist dist[MAX_COLS];
+  shm_dist dist[BATCH_MAX_COLS];
   size_t n_dist = 0;
   const int resume = cli_get(args, "resume") != NULL;
   if (rc == CLI_OK && (gears != NULL) == (n_sample > 0))
@@ -331,9 +96,9 @@ static int run_batch(const cli_common *common, const cli_args *args) {
   else if (rc == CLI_OK && resume && (!common->out || strcmp(common->out, "-") == 0))
     rc = cli_error(CLI_USAGE, "batch: --resume needs --out FILE");
   else if (rc == CLI_OK && gears)
-    rc = read_gears(m, gears, &t);
+    rc = batch_read_gears(m, gears, &t);
   else if (rc == CLI_OK)
-    rc = sample_gears(m, args, n_sample, &t, dist, &n_dist);
+    rc = batch_sample_gears(m, args, n_sample, &t, dist, &n_dist);
   shm_batch_options o = shm_batch_options_default();
   if (rc == CLI_OK)
     rc = parse_options(ps, common, args, &o);
@@ -349,7 +114,7 @@ static int run_batch(const cli_common *common, const cli_args *args) {
   size_t head_len = 0;
   char *head = NULL;
   FILE *pf = NULL;
-  stream_ctx sc = {NULL, ps, &o, (const char *const *)t.id};
+  batch_stream sc = {NULL, ps, &o, (const char *const *)t.id};
   if (rc == CLI_OK) {
     o.first = o.n_gears;
     if (shm_batch_run(ps, &o, &r, &err) != SHM_OK)
@@ -359,11 +124,11 @@ static int run_batch(const cli_common *common, const cli_args *args) {
   if (rc == CLI_OK && root) {
     if (common->out && strcmp(common->out, "-") != 0) {
       snprintf(part, sizeof part, "%s.part", common->out);
-      head = head_text(r, ps, &o, &head_len);
+      head = batch_head_text(r, ps, &o, &head_len);
       if (!head)
         rc = cli_error(CLI_FAIL, "batch: out of memory");
       if (rc == CLI_OK && resume)
-        rc = resume_rows(part, head, head_len, o.n_gears, &o.first);
+        rc = batch_resume_rows(part, head, head_len, o.n_gears, &o.first);
       if (rc == CLI_OK) {
         pf = fopen(part, o.first ? "a" : "w");
         if (!pf)
@@ -389,7 +154,7 @@ static int run_batch(const cli_common *common, const cli_args *args) {
   if (rc == CLI_OK && shm_mpi_size() > 1)
     shm_mpi_bcast_size(&o.first);
   if (rc == CLI_OK) {
-    o.on_gear = root ? stream_gear : NULL;
+    o.on_gear = root ? batch_stream_gear : NULL;
     o.point_user = &sc;
     if (shm_batch_run(ps, &o, &r, &err) != SHM_OK)
       rc = cli_report(&err);
@@ -416,25 +181,15 @@ static int run_batch(const cli_common *common, const cli_args *args) {
               gears ? ":" : "", i + 1, t.id[i], r->gear[i].message);
   }
   if (rc == CLI_OK && root && n_sample && o.first == 0) {
-    shm_tolerance_summary s;
-    if (shm_tolerance_summarize(r, &o, 1.959963984540054, &s, &err) != SHM_OK)
-      rc = cli_report(&err);
     char seed_note[200];
     snprintf(seed_note, sizeof seed_note, "%ld samples, seed %s, %s", n_sample,
              cli_get(args, "seed") ? cli_get(args, "seed") : "1",
              cli_get(args, "lhs") ? "Latin hypercube" : "plain Monte Carlo");
-    const char *notes[1 + MAX_COLS];
+    const char *notes[1 + BATCH_MAX_COLS];
     notes[0] = seed_note;
     for (size_t j = 0; j < n_dist; j++)
       notes[1 + j] = dist[j].spec;
-    if (rc == CLI_OK && summary &&
-        shm_tolerance_write_csv(&s, r, ps, notes, 1 + n_dist, summary, &err) != SHM_OK)
-      rc = cli_report(&err);
-    if (rc == CLI_OK && !summary)
-      fprintf(stderr, "shimmy: p_shimmy = %g (95%% Wilson %g ... %g), %zu of %zu\n", s.p, s.p_lo,
-              s.p_hi, s.n_unstable, s.n);
-    if (rc == CLI_OK && common->plot)
-      rc = cli_plot_ranking(&s, ps, common->plot);
+    rc = batch_summary(r, &o, ps, summary, common->plot, notes, 1 + n_dist);
   } else if (rc == CLI_OK && root && n_sample && (summary || common->plot)) {
     fprintf(stderr, "shimmy: note: --resume: the summary needs every gear: run once more "
                     "with --resume after this one to write it\n");
@@ -444,7 +199,7 @@ static int run_batch(const cli_common *common, const cli_args *args) {
                              "reason)", n_bad, o.n_gears);
   shm_batch_free(r);
   free(head);
-  table_free(&t);
+  batch_gears_free(&t);
   shm_params_destroy(ps);
   return rc;
 }
