@@ -103,8 +103,12 @@ int cli_check_outputs(const cli_common *common);
 /* SIGINT, SIGTERM, SIGHUP (interrupt.c): remove the temporary outputs, say
  * how far the command got (cli_note_progress), end by the signal. */
 void cli_interrupt_install(void);
-/* How far the command is: `done` of `total` `unit` (a string literal). */
+/* How far the command is: `done` of `total` `unit` (a string literal;
+ * total 0: not known beforehand, "after DONE UNIT"). */
 void cli_note_progress(size_t done, size_t total, const char *unit);
+/* Where the command is ("section 'X'"; a string that lives until the
+ * process ends), said before the count. */
+void cli_note_stage(const char *stage);
 /* The same as a study's progress callback (unit "points"; never cancels). */
 int cli_progress_note(void *user, size_t done, size_t total);
 

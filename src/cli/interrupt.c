@@ -17,6 +17,11 @@
 
 static _Atomic size_t note_done, note_total;
 static const char *_Atomic note_unit;
+static const char *_Atomic note_stage;
+
+void cli_note_stage(const char *stage) {
+  atomic_store_explicit(&note_stage, stage, memory_order_relaxed);
+}
 
 void cli_note_progress(size_t done, size_t total, const char *unit) {
   atomic_store_explicit(&note_unit, unit, memory_order_relaxed);
@@ -49,7 +54,7 @@ static void put_count(char *buf, size_t *len, size_t cap, size_t v) {
 
 static void on_signal(int sig) {
   shm_temp_cleanup();
-  char msg[256];
+  char msg[640];
   size_t len = 0;
   put_text(msg, &len, sizeof msg, "\nshimmy: interrupted by ");
   put_text(msg, &len, sizeof msg,
@@ -57,11 +62,18 @@ static void on_signal(int sig) {
                                                                                  : "a signal");
   const size_t total = atomic_load_explicit(&note_total, memory_order_relaxed);
   const char *unit = atomic_load_explicit(&note_unit, memory_order_relaxed);
-  if (total && unit) {
+  const char *stage = atomic_load_explicit(&note_stage, memory_order_relaxed);
+  if (stage) {
+    put_text(msg, &len, sizeof msg, " in ");
+    put_text(msg, &len, sizeof msg, stage);
+  }
+  if (unit) {
     put_text(msg, &len, sizeof msg, " after ");
     put_count(msg, &len, sizeof msg, atomic_load_explicit(&note_done, memory_order_relaxed));
-    put_text(msg, &len, sizeof msg, " of ");
-    put_count(msg, &len, sizeof msg, total);
+    if (total) {
+      put_text(msg, &len, sizeof msg, " of ");
+      put_count(msg, &len, sizeof msg, total);
+    }
     put_text(msg, &len, sizeof msg, " ");
     put_text(msg, &len, sizeof msg, unit);
   }

@@ -87,12 +87,32 @@ expect_contains "$TMP/stderr" "--method cvode" "stiffness hint"
 if [ $(($(date +%s) - start)) -lt 30 ]; then ok; else bad "stiff run took $(($(date +%s) - start)) s"; fi
 expect_no_file "$TMP/st.csv" "stiff run"
 
+# ---- a report over speeds where the gear is unstable throughout -------------
+# k = 0: max Re(lambda) > 0 at every V in 30..60 (the eigenvalue sweep says
+# so first). The report still shows the cycles (simulation, describing
+# functions), says plainly why the continuation has no cycle branch (no Hopf
+# point in the range), and succeeds.
+expect_status 0 "eig k=0 over 30..60" -- "$SHIMMY" eig --set k=0 --sweep V=30:60:31 --out "$TMP/eig_k0.csv"
+if grep -v '^#' "$TMP/eig_k0.csv" | awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "stable") c = i; next }
+    $c != 0 { bad = 1 } END { exit bad || NR < 32 }'; then ok; else bad "k=0 is not unstable over all of 30..60"; fi
+expect_status 0 "report unstable throughout" -- "$SHIMMY" report --set k=0 --speeds 30:60 --quiet --out "$TMP/unst"
+expect_contains "$TMP/unst/index.html" "no Hopf point lies in this range" "why no cycle branch"
+python3 - "$TMP/unst" <<'PY' && ok || bad "unstable throughout: the cycles reported"
+import csv, os, sys
+d = sys.argv[1]
+rows = list(csv.DictReader(l for l in open(os.path.join(d, "limit_cycles_sim.csv")) if not l.startswith("#")))
+at_k0 = [r for r in rows if float(r["k"]) == 0]
+assert at_k0 and all(r["outcome"] == "cycle" and float(r["psi_amp"]) > 0.1 for r in at_k0), at_k0[:2]
+html = open(os.path.join(d, "index.html"), encoding="utf-8").read()
+assert "limit_cycles_sim.svg" in html and "df_exact.svg" in html and "failed, so this part" not in html
+PY
+
 # ---- nothing half-written after a signal -----------------------------------
 # SIGINT is ignored in background jobs of a script: python starts the command
 # with the default action restored, sends the signal, reports the status.
 sig() { # SIGNAME DELAY WANT_STATUS COMMAND...
   python3 - "$@" <<'PY'
-import signal, subprocess, sys, time
+import re, signal, subprocess, sys, time
 name, delay, want, cmd = sys.argv[1], float(sys.argv[2]), int(sys.argv[3]), sys.argv[4:]
 p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
                      preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
@@ -100,8 +120,11 @@ time.sleep(delay)
 p.send_signal(getattr(signal, name))
 err = p.communicate()[1].decode()
 rc = 128 - p.returncode if p.returncode < 0 else p.returncode
-# the report keeps its sections' standard error to itself: no message there
-said = "interrupted by " + name in err or cmd[1] == "report"
+said = "interrupted by " + name in err
+# the report says where it was: its section and the studies done
+if cmd[1] == "report":
+    said = said and re.search(r"interrupted by \w+ in section '[^']+' after \d+ studies; no "
+                              r"output file was written", err) is not None
 if rc != want or not said:
     sys.exit("%s: status %d (want %d), stderr %r" % (name, rc, want, err[-300:]))
 PY
@@ -112,6 +135,7 @@ sig SIGINT 1 130 "$SHIMMY" simulate --init psi=0.01 --t-end 20000 --out "$TMP/s/
 echo old >"$TMP/s/lc.csv"
 sig SIGTERM 1 143 "$SHIMMY" limit-cycle --sweep V=10:100:400 --out "$TMP/s/lc.csv" && ok || bad "limit-cycle SIGTERM"
 sig SIGHUP 2 129 "$SHIMMY" report --out "$TMP/s/rep" && ok || bad "report SIGHUP"
+sig SIGINT 4 130 "$SHIMMY" report --out "$TMP/s/rep2" && ok || bad "report SIGINT"
 if [ "$(ls "$TMP/s")" = "$(printf 'lc.csv\nsim.csv')" ]; then ok; else bad "left behind: $(ls "$TMP/s" | tr '\n' ' ')"; fi
 if [ "$(cat "$TMP/s/sim.csv" "$TMP/s/lc.csv")" = "$(printf 'old\nold')" ]; then ok; else bad "older files changed"; fi
 

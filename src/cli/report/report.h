@@ -98,6 +98,8 @@ typedef struct rep_ctx {
   double method_seconds[REP_M_COUNT];
   size_t method_runs[REP_M_COUNT];
   int quiet;                /* --quiet: no progress */
+  char stage[2][256];       /* the section being made, for an interruption's message */
+  size_t n_stages;
 
   /* The parameters by role (shm_model_role), -1 where the model has none.
    * The damping and stiffness count only in the paper's sign convention (the

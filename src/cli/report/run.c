@@ -54,6 +54,7 @@ static void record(rep_ctx *r, rep_method method, const char *stem, const char *
     snprintf(rec->reason, sizeof rec->reason, "%s", failed ? reason : "");
     snprintf(rec->cmdline, sizeof rec->cmdline, "%s", cmdline);
   }
+  cli_note_progress(r->n_runs, 0, "studies"); /* said if the report is interrupted */
   if (failed) {
     r->n_failed++;
     rep_progress(r, "[%2zu] %-24s FAILED: %s: %s", r->n_runs, stem, what, reason);

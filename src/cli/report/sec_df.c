@@ -120,6 +120,17 @@ void sec_describing(rep_ctx *r) {
 
 /* ---- continuation --------------------------------------------------------- */
 
+/* Is the gear unstable at every speed of the eigenvalue sweep over the range? */
+static int unstable_throughout(const rep_ctx *r) {
+  const shm_eig_sweep_result *e = r->res->eig_V;
+  if (!e || e->n_points == 0)
+    return 0;
+  for (size_t i = 0; i < e->n_points; i++)
+    if (e->stable[i] != 0)
+      return 0;
+  return 1;
+}
+
 void sec_continuation(rep_ctx *r) {
   rep_section(r, "continuation", "7. Bifurcation diagram by continuation");
   FILE *f = r->body;
@@ -142,8 +153,10 @@ void sec_continuation(rep_ctx *r) {
   o.param = (size_t)r->iV;
   o.lo = shm_param_to_si(r->m, o.param, r->v_lo);
   o.hi = shm_param_to_si(r->m, o.param, r->v_hi);
-  /* No Hopf point in range: the equilibria alone. */
-  o.cycles = r->unstable_somewhere;
+  /* No Hopf point in range (stable throughout, or unstable throughout):
+   * the equilibria alone. */
+  const int throughout = unstable_throughout(r);
+  o.cycles = r->unstable_somewhere && !throughout;
   /* User points (UZ) at round speeds inside the range. */
   const double uzv[] = {30, 50, 70, 90};
   double uz[4];
@@ -193,6 +206,20 @@ void sec_continuation(rep_ctx *r) {
   free(rows);
   if (n_special)
     fputs("</table>\n", f);
+  if (throughout) {
+    char what[700];
+    snprintf(what, sizeof what,
+             "Unstable at every speed from %g to %g m/s (max Re \u03bb from %.4g to %.4g 1/s "
+             "along the equilibrium branch): no Hopf point lies in this range, so no branch of "
+             "periodic orbits starts in it and none is continued. The gear's limit cycles are "
+             "those found by simulation (Figs. 10\u201311) and by the describing functions "
+             "(Figs. 14\u201316); a speed range that includes the critical speed (--speeds) "
+             "shows their branch from its Hopf point.",
+             r->v_lo, r->v_hi, re_lo, re_hi);
+    html_note(f, "bad", what);
+    rep_data(r, "continuation", NULL);
+    return;
+  }
   if (n_special == 0) {
     char what[300];
     snprintf(what, sizeof what,

@@ -65,6 +65,11 @@ const char *sec_num(char *buf, size_t len, double v) {
 }
 
 void rep_section(rep_ctx *r, const char *id, const char *title) {
+  /* Said if the report is interrupted: written into the buffer the signal
+   * handler is not pointed at, then pointed at. */
+  char *stage = r->stage[r->n_stages++ % 2];
+  snprintf(stage, sizeof r->stage[0], "section '%s'", title);
+  cli_note_stage(stage);
   fprintf(r->body, "<h2 id=\"%s\">", id);
   html_text(r->body, title);
   fputs("</h2>\n", r->body);
