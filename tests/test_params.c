@@ -203,6 +203,22 @@ static void test_sweeps(void) {
   CHECK_STATUS(shm_range_parse(M, "e=0.5:-0.5", "--y", &param, &lo, &hi, &err), SHM_ERANGE);
   CHECK_CONTAINS(err.msg, "empty or inverted");
   CHECK_STATUS(shm_range_parse(M, "e=0.5:0.5", "--y", &param, &lo, &hi, &err), SHM_ERANGE);
+  /* Built from numbers: the values of the hand-computed ends and step (V =
+   * 5 + i, delta in degrees to radians), and the parse's range checks. */
+  CHECK_STATUS(shm_sweep_linear(M, SHM_SOM_V, 5, 85, 81, &sw, &err), SHM_OK);
+  CHECK(sw.n == 81 && sw.param == SHM_SOM_V && sw.value[0] == 5 && sw.value[80] == 85);
+  CHECK_CLOSE(sw.value[37], 42, 1e-15, 0);
+  shm_sweep_free(&sw);
+  const double deg[] = {2, 4.5, 8};
+  CHECK_STATUS(shm_sweep_list(M, SHM_SOM_DELTA, 3, deg, &sw, &err), SHM_OK);
+  CHECK(sw.n == 3);
+  CHECK_CLOSE(sw.value[1], 4.5 * M_PI / 180, 1e-15, 0);
+  shm_sweep_free(&sw);
+  CHECK_STATUS(shm_sweep_linear(M, SHM_SOM_V, 0, 85, 10, &sw, &err), SHM_ERANGE);
+  CHECK_CONTAINS(err.msg, "V must be > 0");
+  CHECK_STATUS(shm_sweep_linear(M, SHM_SOM_V, 5, 5, 3, &sw, &err), SHM_ERANGE);
+  CHECK_STATUS(shm_sweep_linear(M, SHM_SOM_V, 5, 85, 0, &sw, &err), SHM_ERANGE);
+  CHECK_STATUS(shm_sweep_linear(M, M->n_params, 5, 85, 3, &sw, &err), SHM_EINVAL);
 }
 
 static void test_grid(void) {

@@ -282,7 +282,8 @@ void cli_reproduce_boundary(cli_cmdline *c, const shm_model *m,
   }
   if (o->closed_form) {
     cli_cmd_word(c, "--closed-form");
-    opt_num(c, "--points", (double)o->closed_points);
+    if (o->closed_points != CLI_BOUNDARY_POINTS)
+      opt_num(c, "--points", (double)o->closed_points);
     return;
   }
   if (o->trace.scan_nx != CLI_BOUNDARY_SCAN)
