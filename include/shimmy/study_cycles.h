@@ -39,6 +39,14 @@
  * shm_cycles_csv_head and shm_cycles_csv_point write them (the command line
  * streams a map's CSV this way).
  *
+ * Across machines. Under MPI (shimmy/distribute.h: the library built with
+ * MPI, the program started by mpirun, shm_mpi_init called before the study
+ * on every rank) every rank calls shm_cycles_run with the same parameters
+ * and options; the chains (or points) are spread over the ranks with
+ * dynamic load balancing, and on rank 0 alone the result is complete (on
+ * the other ranks it holds only their own points, the rest zero) and
+ * on_point is called. The numbers are those of one process.
+ *
  * Roles. The default section state is the model's torsion angle
  * (SHM_ROLE_TORSION_ANGLE; else its first state) and the measured output its
  * slip angle (SHM_ROLE_SLIP_ANGLE; else none); the default disturbances are
@@ -117,6 +125,11 @@ typedef struct {
   /* Rows as they complete; NULL: none */
   shm_cycles_point_fn on_point;
   void *point_user;
+  /* A resumed map: points below `first` are already written; on_point is
+   * called from point first on. With warm, the chain holding point first is
+   * computed whole (its points depend on each other), the earlier chains
+   * not at all (their rows stay zero). Default 0: every point. */
+  size_t first;
   shm_study_control control;
 } shm_cycles_options;
 

@@ -11,6 +11,7 @@
 #include "boundary_cli.h"
 #include "shimmy/sample.h"
 #include "plot_ranking.h"
+#include "resume.h"
 #include "shimmy/study_batch.h"
 
 #define MAX_COLS 64
@@ -181,69 +182,16 @@ static int stream_gear(void *user, const shm_batch_result *r, size_t gear) {
   return 0;
 }
 
-/* The head this run writes, as text (for --resume's check). */
-static char *head_text(const shm_batch_result *r, const shm_params *ps,
-                       const shm_batch_options *o, size_t *len) {
-  char *buf = NULL;
-  FILE *mem = open_memstream(&buf, len);
-  if (!mem)
-    return NULL;
-  shm_error err;
-  shm_csv *csv = shm_csv_open_stream(mem, &err);
-  if (csv) {
-    shm_batch_csv_head(csv, r, ps, o);
-    shm_csv_close(csv, &err);
-  }
-  fclose(mem);
-  return buf;
-}
+/* The head of the CSV (cli_head_text). */
+typedef struct {
+  const shm_batch_result *r;
+  const shm_params *ps;
+  const shm_batch_options *o;
+} head_ctx;
 
-/* --resume: the rows of FILE.part already written after a head equal to
- * this run's; the file is cut after the last whole row. */
-static int resume_rows(const char *part, const char *head, size_t head_len, size_t n_gears,
-                       size_t *done) {
-  *done = 0;
-  FILE *f = fopen(part, "r");
-  if (!f)
-    return CLI_OK; /* nothing to resume: start afresh */
-  char *text = NULL;
-  size_t cap = 0, len = 0;
-  for (;;) {
-    if (len + 65536 > cap) {
-      char *nt = realloc(text, cap = 2 * cap + 65536);
-      if (!nt) {
-        free(text);
-        fclose(f);
-        return cli_error(CLI_FAIL, "--resume: out of memory");
-      }
-      text = nt;
-    }
-    const size_t got = fread(text + len, 1, cap - len, f);
-    len += got;
-    if (got == 0)
-      break;
-  }
-  fclose(f);
-  int rc = CLI_OK;
-  if (len < head_len || memcmp(text, head, head_len) != 0) {
-    rc = cli_error(CLI_USAGE, "--resume: %s was written by a different run (its provenance, "
-                              "settings or columns differ): remove it or leave out --resume",
-                   part);
-  } else {
-    size_t end = head_len;
-    for (size_t k = head_len; k < len; k++)
-      if (text[k] == '\n') {
-        ++*done;
-        end = k + 1;
-      }
-    if (*done > n_gears)
-      rc = cli_error(CLI_USAGE, "--resume: %s has more rows than there are gears", part);
-    else if (truncate(part, (off_t)end) != 0)
-      rc = cli_error(CLI_FAIL, "--resume: %s: cannot cut the partial row (%s)", part,
-                     strerror(errno));
-  }
-  free(text);
-  return rc;
+static void write_head(shm_csv *csv, const void *user) {
+  const head_ctx *h = user;
+  shm_batch_csv_head(csv, h->r, h->ps, h->o);
 }
 
 static int parse_speeds(const shm_model *m, size_t vp, const char *s, shm_batch_options *o) {
@@ -345,10 +293,10 @@ static int run_batch(const cli_common *common, const cli_args *args) {
   /* The head needs the resolved options: a run of no gears' worth (first = n). */
   shm_error err;
   shm_batch_result *r = NULL;
-  char part[1100] = "";
   size_t head_len = 0;
   char *head = NULL;
-  FILE *pf = NULL;
+  cli_stream out;
+  memset(&out, 0, sizeof out);
   stream_ctx sc = {NULL, ps, &o, (const char *const *)t.id};
   if (rc == CLI_OK) {
     o.first = o.n_gears;
@@ -357,31 +305,16 @@ static int run_batch(const cli_common *common, const cli_args *args) {
     o.first = 0;
   }
   if (rc == CLI_OK && root) {
-    if (common->out && strcmp(common->out, "-") != 0) {
-      snprintf(part, sizeof part, "%s.part", common->out);
-      head = head_text(r, ps, &o, &head_len);
-      if (!head)
-        rc = cli_error(CLI_FAIL, "batch: out of memory");
-      if (rc == CLI_OK && resume)
-        rc = resume_rows(part, head, head_len, o.n_gears, &o.first);
-      if (rc == CLI_OK) {
-        pf = fopen(part, o.first ? "a" : "w");
-        if (!pf)
-          rc = cli_error(CLI_FAIL, "%s: cannot open (%s)", part, strerror(errno));
-      }
-      if (rc == CLI_OK && !(sc.csv = shm_csv_open_stream(pf, &err)))
-        rc = cli_report(&err);
-      if (rc == CLI_OK && o.first == 0)
-        shm_batch_csv_head(sc.csv, r, ps, &o);
-    } else {
-      if (!(sc.csv = shm_csv_open(NULL, &err)))
-        rc = cli_report(&err);
-      else
-        shm_batch_csv_head(sc.csv, r, ps, &o);
-    }
+    const head_ctx hc = {r, ps, &o};
+    if (!(head = cli_head_text(write_head, &hc, &head_len)))
+      rc = cli_error(CLI_FAIL, "batch: out of memory");
+    if (rc == CLI_OK)
+      rc = cli_stream_open(&out, common->out, resume, head, head_len, o.n_gears, 1);
+    o.first = out.done;
+    sc.csv = out.csv;
     if (rc == CLI_OK && o.first)
       fprintf(stderr, "shimmy: note: --resume: %zu of %zu gears already in %s\n", o.first,
-              o.n_gears, part);
+              o.n_gears, out.part);
   }
   shm_batch_free(r);
   r = NULL;
@@ -394,18 +327,8 @@ static int run_batch(const cli_common *common, const cli_args *args) {
     if (shm_batch_run(ps, &o, &r, &err) != SHM_OK)
       rc = cli_report(&err);
   }
-  if (sc.csv) {
-    if (rc == CLI_OK) {
-      if (shm_csv_close(sc.csv, &err) != SHM_OK)
-        rc = cli_report(&err);
-    } else {
-      shm_csv_abort(sc.csv);
-    }
-  }
-  if (pf && fclose(pf) != 0 && rc == CLI_OK)
-    rc = cli_error(CLI_FAIL, "%s: write error", part);
-  if (rc == CLI_OK && part[0] && rename(part, common->out) != 0)
-    rc = cli_error(CLI_FAIL, "%s: cannot rename into place (%s)", common->out, strerror(errno));
+  if (root)
+    rc = cli_stream_close(&out, common->out, rc);
   /* rows that failed: by row and column */
   size_t n_bad = 0;
   for (size_t i = 0; rc == CLI_OK && root && i < o.n_gears; i++) {

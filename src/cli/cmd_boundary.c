@@ -200,7 +200,9 @@ static int run_boundary(const cli_common *common, const cli_args *args) {
     if (shm_boundary_study_run(ps, &o, &r, &err) != SHM_OK)
       rc = cli_report(&err);
   }
-  if (rc == CLI_OK) {
+  /* Under mpirun rank 0 alone holds every family and writes. */
+  const int root = shm_mpi_rank() == 0;
+  if (rc == CLI_OK && root) {
     for (int k = 0; k < 2; k++)
       if (r->note[k][0])
         fprintf(stderr, "shimmy: note: %s %s: %s\n", k ? "--y" : "--x",
@@ -210,7 +212,7 @@ static int run_boundary(const cli_common *common, const cli_args *args) {
       rc = r->closed_form ? plot_closed(common->plot, ps->model, r)
                           : cli_plot_boundary_study(common->plot, ps->model, r);
   }
-  if (rc == CLI_OK) {
+  if (rc == CLI_OK && root) {
     shm_error err;
     if (shm_boundary_study_write_csv(r, ps, &o, common->out, &err) != SHM_OK)
       rc = cli_report(&err);

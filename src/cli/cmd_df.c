@@ -151,11 +151,13 @@ static int run_df(const cli_common *common, const cli_args *args) {
   shm_error err;
   if (rc == CLI_OK && shm_df_run(ps, &o, &r, &err) != SHM_OK)
     rc = cli_report(&err);
-  if (rc == CLI_OK)
+  /* Under mpirun rank 0 alone holds every point and writes. */
+  const int root = shm_mpi_rank() == 0;
+  if (rc == CLI_OK && root)
     rc = point_failure(r);
-  if (rc == CLI_OK && common->plot)
+  if (rc == CLI_OK && root && common->plot)
     rc = plot_df(common->plot, ps, r);
-  if (rc == CLI_OK && shm_df_write_csv(r, ps, &o, common->out, &err) != SHM_OK)
+  if (rc == CLI_OK && root && shm_df_write_csv(r, ps, &o, common->out, &err) != SHM_OK)
     rc = cli_report(&err);
   shm_df_free(r);
   for (size_t s = 0; s < n_dims; s++)

@@ -29,13 +29,15 @@ static int run_eig(const cli_common *common, const cli_args *args) {
   shm_eig_sweep_result *r = NULL;
   if (rc == CLI_OK && shm_eig_sweep_run(ps, &o, &r, &err) != SHM_OK)
     rc = cli_report(&err);
-  for (size_t k = 0; rc == CLI_OK && k < r->n_points; k++)
+  /* Under mpirun rank 0 alone holds every point and writes. */
+  const int root = shm_mpi_rank() == 0;
+  for (size_t k = 0; rc == CLI_OK && root && k < r->n_points; k++)
     if (r->status[k] != SHM_OK)
       rc = cli_error(CLI_FAIL, "eig: point %zu: %s", k + 1,
                      r->message[k] ? r->message[k] : shm_strerror(r->status[k]));
-  if (rc == CLI_OK && common->plot)
+  if (rc == CLI_OK && root && common->plot)
     rc = plot_eig(common->plot, m, r->n_sweeps, r->sweep, r->n_states, r->re, r->im);
-  if (rc == CLI_OK && shm_eig_sweep_write_csv(r, ps, common->out, &err) != SHM_OK)
+  if (rc == CLI_OK && root && shm_eig_sweep_write_csv(r, ps, common->out, &err) != SHM_OK)
     rc = cli_report(&err);
   shm_eig_sweep_free(r);
   for (size_t s = 0; s < o.n_sweeps; s++)

@@ -10,6 +10,7 @@
 
 #include "cli.h"
 #include "plots.h"
+#include "resume.h"
 #include "shimmy/study_cycles.h"
 
 static int parse_state(const shm_model *m, const char *opt, const char *text, double *x) {
@@ -124,16 +125,12 @@ typedef struct {
   shm_csv *csv;
   const shm_params *ps;
   const shm_cycles_options *o;
-  int head, show, failed;
+  int show, failed;
   size_t shown; /* points on the progress bar */
 } lc_stream;
 
 static int stream_point(void *user, const shm_cycles_result *r, size_t k) {
   lc_stream *s = user;
-  if (!s->head) {
-    shm_cycles_csv_head(s->csv, r, s->ps, s->o);
-    s->head = 1;
-  }
   for (size_t j = 0; j < r->n_starts; j++) {
     const size_t i = k * r->n_starts + j;
     if (r->status[i] == SHM_OK)
@@ -187,6 +184,18 @@ int plot_cycles(const char *path, const shm_params *ps, const shm_cycles_options
   return rc;
 }
 
+/* The head of the CSV (cli_head_text). */
+typedef struct {
+  const shm_cycles_result *r;
+  const shm_params *ps;
+  const shm_cycles_options *o;
+} head_ctx;
+
+static void write_head(shm_csv *csv, const void *user) {
+  const head_ctx *h = user;
+  shm_cycles_csv_head(csv, h->r, h->ps, h->o);
+}
+
 static int run_limit_cycle(const cli_common *common, const cli_args *args) {
   shm_params *ps;
   int rc = cli_load_params(common, &ps);
@@ -196,35 +205,62 @@ static int run_limit_cycle(const cli_common *common, const cli_args *args) {
   lc_cli c;
   memset(&c, 0, sizeof c);
   rc = parse_options(ps, args, &o, &c);
+  const int root = shm_mpi_rank() == 0; /* under mpirun rank 0 alone writes */
+  const int resume = cli_get(args, "resume") != NULL;
+  if (rc == CLI_OK && resume && (!common->out || strcmp(common->out, "-") == 0))
+    rc = cli_error(CLI_USAGE, "limit-cycle: --resume needs --out FILE");
+  else if (rc == CLI_OK && resume && common->plot)
+    rc = cli_error(CLI_USAGE, "limit-cycle: --plot needs every point, which a resumed run does "
+                              "not compute again: leave out --plot (draw it from a whole run)");
   shm_error err;
-  lc_stream s = {NULL, ps, &o, 0, 0, 0, 0};
+  lc_stream s = {NULL, ps, &o, 0, 0, 0};
+  cli_stream out;
+  memset(&out, 0, sizeof out);
   shm_cycles_result *r = NULL;
-  if (rc == CLI_OK && !(s.csv = shm_csv_open(common->out, &err)))
-    rc = cli_report(&err);
+  size_t n_points = 1;
+  for (size_t i = 0; i < o.n_sweeps; i++)
+    n_points *= o.sweep[i].n;
+  o.control.threads = common->threads;
+  /* The head needs the resolved options: a run of no points (first = all). */
   if (rc == CLI_OK) {
-    size_t n_points = 1;
-    for (size_t i = 0; i < o.n_sweeps; i++)
-      n_points *= o.sweep[i].n;
-    s.show = isatty(STDERR_FILENO) && n_points > 1;
-    o.on_point = stream_point;
+    o.first = n_points;
+    if (shm_cycles_run(ps, &o, &r, &err) != SHM_OK)
+      rc = cli_report(&err);
+    o.first = 0;
+  }
+  if (rc == CLI_OK && root) {
+    size_t head_len = 0;
+    const head_ctx hc = {r, ps, &o};
+    char *head = cli_head_text(write_head, &hc, &head_len);
+    rc = head ? cli_stream_open(&out, common->out, resume, head, head_len, n_points,
+                                r->n_starts)
+              : cli_error(CLI_FAIL, "limit-cycle: out of memory");
+    free(head);
+    o.first = out.done;
+    s.csv = out.csv;
+    if (rc == CLI_OK && o.first)
+      fprintf(stderr, "shimmy: note: --resume: %zu of %zu points already in %s\n", o.first,
+              n_points, out.part);
+  }
+  shm_cycles_free(r);
+  r = NULL;
+  /* the other ranks must learn where to start */
+  if (rc == CLI_OK && shm_mpi_size() > 1)
+    shm_mpi_bcast_size(&o.first);
+  if (rc == CLI_OK) {
+    s.show = root && isatty(STDERR_FILENO) && n_points > 1;
+    o.on_point = root ? stream_point : NULL;
     o.point_user = &s;
-    o.control.threads = common->threads;
     o.control.progress = show_progress; /* the bar only with s.show */
     o.control.user = &s;
     const shm_status st = shm_cycles_run(ps, &o, &r, &err);
     if (st != SHM_OK)
       rc = s.failed ? CLI_FAIL : cli_report(&err);
   }
-  if (rc == CLI_OK && common->plot)
+  if (rc == CLI_OK && root && common->plot)
     rc = plot_cycles(common->plot, ps, &o, c.second_is_family, r);
-  if (s.csv) {
-    if (rc == CLI_OK) {
-      if (shm_csv_close(s.csv, &err) != SHM_OK)
-        rc = cli_report(&err);
-    } else {
-      shm_csv_abort(s.csv);
-    }
-  }
+  if (root)
+    rc = cli_stream_close(&out, common->out, rc);
   shm_cycles_free(r);
   for (size_t i = 0; i < o.n_sweeps; i++)
     shm_sweep_free(&o.sweep[i]);
@@ -251,6 +287,8 @@ static const cli_option lc_options[] = {
     {"t-max", 1, "T", "give up after T seconds of simulated time (default 20)", 0},
     {"settle-tol", 1, "TOL", "relative agreement of successive cycles (default 1e-7)", 0},
     {"agree", 1, "N", "successive agreeing cycles required (default 3)", 0},
+    {"resume", 0, NULL, "continue a killed run (--out FILE) from the points already in "
+                        "FILE.part", 0},
     CLI_ODE_OPTIONS,
     {NULL, 0, NULL, NULL, 0}};
 
@@ -258,7 +296,7 @@ const cli_command cli_cmd_limit_cycle = {
     .name = "limit-cycle",
     .summary = "limit cycles from simulation, at a point or as amplitude maps",
     .usage = "[--sweep NAME=START:STOP:N [--sweep ...|--family ...]] [--start both] [--warm] "
-             "[--set ...] [--out FILE] [--plot FILE]",
+             "[--set ...] [--out FILE [--resume]] [--plot FILE]",
     .details =
         "Integrates the nonlinear model until the motion settles: at the Poincare section\n"
         "(maxima of psi) successive cycles must agree in period and amplitudes to --settle-tol\n"
@@ -279,8 +317,10 @@ const cli_command cli_cmd_limit_cycle = {
         "Floquet multiplier), the final state. Fast maps: --warm --polish --settle-tol 1e-3:\n"
         "each point first tries Newton from its neighbour's cycle (t_end = 0, cycles = 0\n"
         "in the CSV); where that gives no stable cycle it is settled by simulation from\n"
-        "the start given, then refined. Points run in parallel (--threads); rows are written in order as they\n"
-        "finish, with a progress bar when standard error is a terminal. --plot draws\n"
+        "the start given, then refined. Points run in parallel (--threads; under mpirun across\n"
+        "the ranks, the same output); rows are written in order as they finish (with --out\n"
+        "FILE into FILE.part, renamed at the end; --resume continues a killed run from the\n"
+        "points already there), with a progress bar when standard error is a terminal. --plot draws\n"
         "amplitude and frequency against the first sweep per family, or a coloured map\n"
         "with the Hopf curve (max Re lambda = 0) over it. Example (Figs. 10-11):\n"
         "  shimmy limit-cycle --sweep V=10:100:91 --family k=-10,-20,-30 --plot f10.svg",

@@ -417,8 +417,9 @@ shm_status shm_batch_run(const shm_params *ps, const shm_batch_options *o,
   }
   r->n_gears = o->n_gears;
   batch_job job = {ps, o, r};
-  shm_dist_job dj = {o->n_gears, o->first, o->chunk, r->gear, sizeof *r->gear,
-                     run_gear, emit_gear, &job};
+  const shm_dist_job dj = {.n = o->n_gears, .first = o->first, .chunk = o->chunk,
+                           .base = r->gear, .slot_size = sizeof *r->gear, .work = run_gear,
+                           .done = emit_gear, .user = &job};
   shm_progress pr;
   shm_progress_begin(&pr, &o->control, o->n_gears - o->first);
   st = shm_distribute(&dj, &pr, err);

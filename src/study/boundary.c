@@ -3,8 +3,9 @@
  *
  * Numerical method: one shm_boundary_compute (boundary.h, the
  * parameter-space method) per family value, the family parameter held fixed;
- * the families run in parallel, each sequential inside, so the numbers do not
- * depend on the thread count. Closed form: the model's closed form in the
+ * the families run in parallel (threads or MPI ranks, distribute.h), each
+ * sequential inside, so the numbers do not depend on the thread or rank
+ * count. Closed form: the model's closed form in the
  * plane (model_ext.h) at evenly spaced x values, the points in parallel, each
  * stored in its slot and then compacted in x order. */
 #include <math.h>
@@ -12,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "distribute.h"
 #include "progress.h"
 #include "shimmy/model_ext.h"
 #include "shimmy/study_boundary.h"
@@ -200,6 +202,94 @@ static shm_status setup(const shm_params *ps, const shm_boundary_study_options *
   return SHM_OK;
 }
 
+typedef struct {
+  const shm_params *ps;
+  const shm_boundary_study_options *o;
+  shm_boundary_study_result *r;
+  shm_status *sts;
+  shm_error *errs;
+} family_job;
+
+static void family_work(void *user, size_t f, void *slot) {
+  (void)slot;
+  const family_job *j = user;
+  const shm_boundary_study_result *r = j->r;
+  shm_boundary_problem pb;
+  memset(&pb, 0, sizeof pb);
+  pb.ps = j->ps;
+  pb.x = r->x;
+  pb.y = r->y;
+  pb.x_lo = r->x_lo;
+  pb.x_hi = r->x_hi;
+  pb.y_lo = r->y_lo;
+  pb.y_hi = r->y_hi;
+  if (r->family_param != SHM_BOUNDARY_STUDY_UNSET) {
+    pb.n_fixed = 1;
+    pb.fixed[0] = r->family_param;
+    pb.fixed_si[0] = r->family[f].value;
+  }
+  j->sts[f] = shm_boundary_compute(&pb, &j->o->trace, &r->family[f].trace, &j->errs[f]);
+}
+
+/* Family f's curves between MPI ranks: the counts, then each array. */
+static void family_pack(void *user, size_t f, shm_dist_buf *b) {
+  const family_job *j = user;
+  const shm_boundary_result *t = &j->r->family[f].trace;
+  shm_dist_put(b, &j->sts[f], sizeof j->sts[f]);
+  shm_dist_put(b, &j->errs[f], sizeof j->errs[f]);
+  shm_dist_put(b, t, sizeof *t); /* the counts and statistics; its pointers are not used */
+  for (size_t i = 0; i < t->n_branches; i++) {
+    shm_dist_put(b, &t->branch[i], sizeof t->branch[i]);
+    shm_dist_put(b, t->branch[i].pt, t->branch[i].n * sizeof *t->branch[i].pt);
+  }
+  shm_dist_put(b, t->region, t->n_regions * sizeof *t->region);
+  shm_dist_put(b, t->failure, t->n_failures * sizeof *t->failure);
+  const size_t nodes = t->scan_nx * t->scan_ny;
+  shm_dist_put(b, t->scan_x, t->scan_nx * sizeof *t->scan_x);
+  shm_dist_put(b, t->scan_y, t->scan_ny * sizeof *t->scan_y);
+  shm_dist_put(b, t->scan_n_unstable, nodes * sizeof *t->scan_n_unstable);
+  shm_dist_put(b, t->scan_max_re, nodes * sizeof *t->scan_max_re);
+}
+
+/* An array of n elements of `size` read back (NULL if n is 0 or memory ran
+ * out: then n is set to 0). */
+static void *get_array(shm_dist_reader *in, size_t *n, size_t size) {
+  void *a = *n && *n <= in->left / size ? malloc(*n * size) : NULL;
+  if (!a)
+    *n = 0;
+  else
+    shm_dist_get(in, a, *n * size);
+  return a;
+}
+
+static void family_unpack(void *user, size_t f, shm_dist_reader *in) {
+  const family_job *j = user;
+  shm_boundary_result *t = &j->r->family[f].trace;
+  shm_dist_get(in, &j->sts[f], sizeof j->sts[f]);
+  shm_dist_get(in, &j->errs[f], sizeof j->errs[f]);
+  shm_dist_get(in, t, sizeof *t);
+  size_t nb = t->n_branches;
+  t->branch = calloc(nb ? nb : 1, sizeof *t->branch);
+  t->n_branches = 0;
+  for (size_t i = 0; t->branch && i < nb; i++) {
+    shm_boundary_branch *br = &t->branch[t->n_branches++];
+    shm_dist_get(in, br, sizeof *br);
+    br->pt = get_array(in, &br->n, sizeof *br->pt);
+  }
+  t->region = get_array(in, &t->n_regions, sizeof *t->region);
+  t->failure = get_array(in, &t->n_failures, sizeof *t->failure);
+  size_t nodes = t->scan_nx * t->scan_ny, nodes2 = nodes;
+  t->scan_x = get_array(in, &t->scan_nx, sizeof *t->scan_x);
+  t->scan_y = get_array(in, &t->scan_ny, sizeof *t->scan_y);
+  t->scan_n_unstable = get_array(in, &nodes, sizeof *t->scan_n_unstable);
+  t->scan_max_re = get_array(in, &nodes2, sizeof *t->scan_max_re);
+  if (!t->branch || t->n_branches < nb || nodes < t->scan_nx * t->scan_ny ||
+      nodes2 < t->scan_nx * t->scan_ny) {
+    j->sts[f] = shm_error_set(&j->errs[f], SHM_ENOMEM, "out of memory for the curves");
+    t->scan_nx = t->scan_ny = 0;
+  }
+}
+
 static shm_status run_numerical(const shm_params *ps, const shm_boundary_study_options *o,
                                 shm_boundary_study_result *r, shm_error *err) {
   const size_t nf = r->n_family;
@@ -212,29 +302,10 @@ static shm_status run_numerical(const shm_params *ps, const shm_boundary_study_o
   }
   shm_progress pr;
   shm_progress_begin(&pr, &o->control, nf);
-  const long lnf = (long)nf;
-#pragma omp parallel for schedule(dynamic) num_threads(shm_progress_threads(&pr))
-  for (long f = 0; f < lnf; f++) {
-    if (shm_progress_cancelled(&pr))
-      continue;
-    shm_boundary_problem pb;
-    memset(&pb, 0, sizeof pb);
-    pb.ps = ps;
-    pb.x = r->x;
-    pb.y = r->y;
-    pb.x_lo = r->x_lo;
-    pb.x_hi = r->x_hi;
-    pb.y_lo = r->y_lo;
-    pb.y_hi = r->y_hi;
-    if (r->family_param != SHM_BOUNDARY_STUDY_UNSET) {
-      pb.n_fixed = 1;
-      pb.fixed[0] = r->family_param;
-      pb.fixed_si[0] = r->family[f].value;
-    }
-    sts[f] = shm_boundary_compute(&pb, &o->trace, &r->family[f].trace, &errs[f]);
-    shm_progress_step(&pr, 1);
-  }
-  shm_status st = shm_progress_end(&pr, err);
+  family_job job = {ps, o, r, sts, errs};
+  const shm_dist_job dj = {.n = nf, .chunk = 1, .work = family_work, .user = &job,
+                           .pack = family_pack, .unpack = family_unpack};
+  shm_status st = shm_distribute(&dj, &pr, err);
   for (size_t f = 0; st == SHM_OK && f < nf; f++)
     if (sts[f] != SHM_OK) {
       char lab[128];

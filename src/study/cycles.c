@@ -6,11 +6,9 @@
  * at the Poincare section (shimmy/orbit.h) and keeps it only if it is stable
  * (every non-trivial Floquet multiplier inside the unit circle). Warm chains
  * run along the first sweep from the end with the larger max Re lambda of
- * the linearisation (shimmy/linear.h). Chains are taken in increasing order
- * by the threads and handed to on_point in order by the calling thread: a
- * chain's completion is published with a flush and an atomic flag, which the
- * calling thread (OpenMP thread 0) polls between its own chains and after
- * the parallel region. */
+ * the linearisation (shimmy/linear.h). The chains are the items of
+ * distribute.h (threads, or MPI ranks with the rows packed by
+ * cycles_rows.c), handed to on_point in order by the calling thread. */
 #include "shimmy/study_cycles.h"
 
 #include <math.h>
@@ -20,6 +18,8 @@
 
 #include "shimmy/linear.h"
 #include "shimmy/orbit.h"
+#include "study/cycles_rows.h"
+#include "study/distribute.h"
 #include "study/progress.h"
 
 const char *shm_cycles_start_name(shm_cycles_starts start) {
@@ -199,27 +199,39 @@ static void run_chain(const job *jb, shm_cycles_result *res, size_t c, size_t ch
   }
 }
 
-static void cancel(shm_progress *pr) {
-#pragma omp atomic write
-  pr->cancelled = 1;
+/* A chain as an item of distribute.h. */
+typedef struct {
+  const job *jb;
+  shm_cycles_result *res;
+  size_t chain_len;
+} chain_job;
+
+static void chain_work(void *user, size_t c, void *slot) {
+  (void)slot;
+  const chain_job *cj = user;
+  run_chain(cj->jb, cj->res, c, cj->chain_len);
 }
 
-/* On the calling thread: hand the finished chains from *emitted on to
- * on_point, in order. */
-static void emit_ready(const job *jb, const shm_cycles_result *res, shm_progress *pr,
-                       unsigned char *done, size_t n_chains, size_t chain_len, size_t *emitted) {
-  while (*emitted < n_chains) {
-    unsigned char d;
-#pragma omp atomic read
-    d = done[*emitted];
-    if (!d)
-      return;
-#pragma omp flush
-    for (size_t i = 0; i < chain_len && !shm_progress_cancelled(pr); i++)
-      if (jb->o->on_point && jb->o->on_point(jb->o->point_user, res, *emitted * chain_len + i))
-        cancel(pr);
-    (*emitted)++;
-  }
+/* Chain c's points from o->first on to on_point, in order. */
+static int chain_done(void *user, size_t c) {
+  const chain_job *cj = user;
+  const shm_cycles_options *o = cj->jb->o;
+  for (size_t k = c * cj->chain_len; k < (c + 1) * cj->chain_len; k++)
+    if (k >= o->first && o->on_point && o->on_point(o->point_user, cj->res, k))
+      return 1;
+  return 0;
+}
+
+static void chain_pack(void *user, size_t c, shm_dist_buf *b) {
+  const chain_job *cj = user;
+  shm_cycles_pack_rows(cj->res, c * cj->chain_len * cj->res->n_starts,
+                       cj->chain_len * cj->res->n_starts, b);
+}
+
+static void chain_unpack(void *user, size_t c, shm_dist_reader *in) {
+  const chain_job *cj = user;
+  shm_cycles_unpack_rows(cj->res, c * cj->chain_len * cj->res->n_starts,
+                         cj->chain_len * cj->res->n_starts, in);
 }
 
 static shm_status check_options(const shm_params *ps, const shm_cycles_options *o, job *jb,
@@ -242,6 +254,9 @@ static shm_status check_options(const shm_params *ps, const shm_cycles_options *
       return shm_error_set(err, SHM_ERANGE, "cycles: the sweeps give more than %d points",
                            SHM_CYCLES_MAX_POINTS);
   }
+  if (o->first > jb->n_points)
+    return shm_error_set(err, SHM_EINVAL, "cycles: first = %zu is beyond the %zu points",
+                         o->first, jb->n_points);
   if (o->n_sweeps == 2 && o->sweep[0].param == o->sweep[1].param)
     return shm_error_set(err, SHM_EINVAL, "cycles: sweep[0] and sweep[1] name the same "
                          "parameter '%s'", m->params[o->sweep[0].param].name);
@@ -290,20 +305,21 @@ static shm_cycles_result *result_alloc(size_t n_points, size_t n_starts, size_t 
   r->n_rows = n;
   r->n_sweeps = n_sweeps;
   r->n_states = n_states;
+  /* zeros: rows not computed here (a resumed map, another MPI rank's points) */
   r->axis = malloc((n_points * n_sweeps + 1) * sizeof *r->axis);
   r->start = malloc(n * sizeof *r->start);
-  r->status = malloc(n * sizeof *r->status);
+  r->status = calloc(n, sizeof *r->status);
   r->message = calloc(n, sizeof *r->message);
-  r->outcome = malloc(n * sizeof *r->outcome);
+  r->outcome = calloc(n, sizeof *r->outcome);
   double **d[] = {&r->section_amp, &r->output_amp, &r->omega,       &r->period,
                   &r->t_end,       &r->rel_change, &r->growth_rate, &r->max_mult};
   int ok = r->axis && r->start && r->status && r->message && r->outcome;
   for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
-    ok &= (*d[i] = malloc(n * sizeof(double))) != NULL;
-  r->cycles = malloc(n * sizeof *r->cycles);
-  r->refined = malloc(n * sizeof *r->refined);
-  r->bistable = malloc(n * sizeof *r->bistable);
-  r->x_final = malloc(n * n_states * sizeof *r->x_final + 1);
+    ok &= (*d[i] = calloc(n, sizeof(double))) != NULL;
+  r->cycles = calloc(n, sizeof *r->cycles);
+  r->refined = calloc(n, sizeof *r->refined);
+  r->bistable = calloc(n, sizeof *r->bistable);
+  r->x_final = calloc(n * n_states + 1, sizeof *r->x_final);
   ok &= r->cycles && r->refined && r->bistable && r->x_final;
   if (!ok) {
     shm_cycles_free(r);
@@ -386,37 +402,19 @@ shm_status shm_cycles_run(const shm_params *ps, const shm_cycles_options *o,
   shm_cycles_result *res = result_alloc(jb.n_points, n_starts, o->n_sweeps, m->n_states);
   const size_t chain_len = o->warm && o->n_sweeps > 0 ? o->sweep[0].n : 1;
   const size_t n_chains = jb.n_points / chain_len;
-  unsigned char *done = calloc(n_chains, 1);
-  if (!res || !done) {
-    shm_cycles_free(res);
-    free(done);
+  if (!res)
     return shm_error_set(err, SHM_ENOMEM, "cycles: out of memory for %zu points", jb.n_points);
-  }
   resolve(m, o, &jb, res);
 
+  /* A resumed map recomputes the whole chain holding point `first`. */
+  const size_t first_chain = o->first / chain_len;
   shm_progress pr;
-  shm_progress_begin(&pr, &o->control, jb.n_points);
-  size_t next = 0, emitted = 0;
-#pragma omp parallel num_threads(shm_progress_threads(&pr))
-  for (;;) {
-    size_t c;
-#pragma omp atomic capture
-    c = next++;
-    if (c >= n_chains)
-      break;
-    if (!shm_progress_cancelled(&pr)) {
-      run_chain(&jb, res, c, chain_len);
-#pragma omp flush
-#pragma omp atomic write
-      done[c] = 1;
-      shm_progress_step(&pr, chain_len);
-    }
-    if (omp_get_thread_num() == 0)
-      emit_ready(&jb, res, &pr, done, n_chains, chain_len, &emitted);
-  }
-  emit_ready(&jb, res, &pr, done, n_chains, chain_len, &emitted);
-  free(done);
-  if ((st = shm_progress_end(&pr, err)) != SHM_OK) {
+  shm_progress_begin(&pr, &o->control, jb.n_points - first_chain * chain_len);
+  chain_job cj = {&jb, res, chain_len};
+  const shm_dist_job dj = {.n = n_chains, .first = first_chain, .chunk = 1,
+                           .work = chain_work, .done = chain_done, .user = &cj,
+                           .pack = chain_pack, .unpack = chain_unpack, .weight = chain_len};
+  if ((st = shm_distribute(&dj, &pr, err)) != SHM_OK) {
     shm_cycles_free(res);
     return st;
   }

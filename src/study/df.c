@@ -4,13 +4,14 @@
  * exact describing functions or with even polynomial fits of them
  * (shm_df_model_poly_fit, the paper's route: Somieski 1997 s. VI), and
  * optionally the cycle reached by simulation from two starts (shm_settle of
- * settle.h). Points are independent, so they run in parallel and give the
- * same numbers whatever the thread count. The tables of the describing
+ * settle.h). Points are independent, so they run in parallel (threads or
+ * MPI ranks, distribute.h) and give the same numbers whatever the count. The tables of the describing
  * functions are the exact N_j(A) and their fits at the base parameters. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "distribute.h"
 #include "progress.h"
 #include "shimmy/study_df.h"
 
@@ -247,6 +248,44 @@ void shm_df_free(shm_df_result *r) {
   free(r);
 }
 
+typedef struct {
+  const df_ctx *c;
+  shm_df_result *r;
+  shm_hb_cycle *cyc; /* [n_points * SHM_DF_MAX_CYCLES] */
+} df_job;
+
+static void df_work(void *user, size_t k, void *slot) {
+  (void)slot;
+  const df_job *j = user;
+  shm_settle_result sim[2];
+  memset(sim, 0, sizeof sim);
+  compute_point(j->c, k, &j->r->point_error[k], &j->r->n_cycles[k],
+                &j->cyc[k * SHM_DF_MAX_CYCLES], sim);
+  if (j->r->sim)
+    memcpy(&j->r->sim[2 * k], sim, sizeof sim);
+}
+
+/* Point k's results between MPI ranks: its error, cycles and simulations. */
+static void df_pack(void *user, size_t k, shm_dist_buf *b) {
+  const df_job *j = user;
+  shm_dist_put(b, &j->r->point_error[k], sizeof *j->r->point_error);
+  shm_dist_put(b, &j->r->n_cycles[k], sizeof *j->r->n_cycles);
+  shm_dist_put(b, &j->cyc[k * SHM_DF_MAX_CYCLES], j->r->n_cycles[k] * sizeof *j->cyc);
+  if (j->r->sim)
+    shm_dist_put(b, &j->r->sim[2 * k], 2 * sizeof *j->r->sim);
+}
+
+static void df_unpack(void *user, size_t k, shm_dist_reader *in) {
+  const df_job *j = user;
+  shm_dist_get(in, &j->r->point_error[k], sizeof *j->r->point_error);
+  shm_dist_get(in, &j->r->n_cycles[k], sizeof *j->r->n_cycles);
+  if (j->r->n_cycles[k] > SHM_DF_MAX_CYCLES)
+    j->r->n_cycles[k] = SHM_DF_MAX_CYCLES;
+  shm_dist_get(in, &j->cyc[k * SHM_DF_MAX_CYCLES], j->r->n_cycles[k] * sizeof *j->cyc);
+  if (j->r->sim)
+    shm_dist_get(in, &j->r->sim[2 * k], 2 * sizeof *j->r->sim);
+}
+
 shm_status shm_df_run(const shm_params *ps, const shm_df_options *o, shm_df_result **out,
                       shm_error *err) {
   shm_error_clear(err);
@@ -270,8 +309,9 @@ shm_status shm_df_run(const shm_params *ps, const shm_df_options *o, shm_df_resu
     r->n_laws = m->n_nonlin;
     r->n_table = o->table_samples;
     r->point_value = malloc((c.n_dims ? np * c.n_dims : 1) * sizeof *r->point_value);
-    r->point_error = malloc(np * sizeof *r->point_error);
-    r->n_cycles = malloc(np * sizeof *r->n_cycles);
+    /* zeros: the points another rank computed (distribute.h) */
+    r->point_error = calloc(np, sizeof *r->point_error);
+    r->n_cycles = calloc(np, sizeof *r->n_cycles);
     r->first_cycle = malloc(np * sizeof *r->first_cycle);
     r->compare_sim = o->compare_sim;
     if (o->compare_sim) {
@@ -306,20 +346,10 @@ shm_status shm_df_run(const shm_params *ps, const shm_df_options *o, shm_df_resu
 
   shm_progress pr;
   shm_progress_begin(&pr, &o->control, np);
-  const long n = (long)np;
-#pragma omp parallel for schedule(dynamic) num_threads(shm_progress_threads(&pr))
-  for (long k = 0; k < n; k++) {
-    if (shm_progress_cancelled(&pr))
-      continue;
-    shm_settle_result sim[2];
-    memset(sim, 0, sizeof sim);
-    compute_point(&c, (size_t)k, &r->point_error[k], &r->n_cycles[k],
-                  &cyc[(size_t)k * SHM_DF_MAX_CYCLES], sim);
-    if (r->sim)
-      memcpy(&r->sim[2 * (size_t)k], sim, sizeof sim);
-    shm_progress_step(&pr, 1);
-  }
-  st = shm_progress_end(&pr, err);
+  df_job job = {&c, r, cyc};
+  const shm_dist_job dj = {.n = np, .chunk = 1, .work = df_work, .user = &job,
+                           .pack = df_pack, .unpack = df_unpack};
+  st = shm_distribute(&dj, &pr, err);
   if (st != SHM_OK) {
     free(cyc);
     shm_df_free(r);

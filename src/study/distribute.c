@@ -2,15 +2,17 @@
  * with dynamic load balancing (distribute.h, shimmy/distribute.h).
  *
  * The MPI protocol (built with SHIMMY_HAVE_MPI, more than one rank):
- *   worker -> 0, tag REQ: [start, count] (two uint64) and count slots, the
- *     results of its last chunk (count 0 on the first request);
+ *   worker -> 0, tag REQ: [start, count] (two uint64), then for each of the
+ *     count items of its last chunk its result as [length (uint64), bytes]
+ *     (the slot, or what pack wrote); count 0 on the first request;
  *   0 -> worker, tag WORK: [start, count], the next chunk; count 0: stop.
  * On rank 0, OpenMP thread 0 serves the requests (polling, with a short
  * sleep so that it leaves the core to the computing threads) while its
  * other threads take single items from the same counter; with one thread,
  * thread 0 computes an item between polls. Items finish in any order; the
- * done callback sees them in index order. The results are the slots'
- * bytes, so every rank must run the same binary (as mpirun does). */
+ * done callback sees them in index order. The results are bytes as the
+ * computing rank holds them, so every rank must run the same binary (as
+ * mpirun does). */
 #include "distribute.h"
 
 #include <omp.h>
@@ -26,6 +28,9 @@
 #endif
 
 static int g_joined = 0; /* shm_mpi_init joined a job */
+/* A job is being spread over the ranks: a study inside one of its items
+ * (the cycles of a batch gear) runs on this process's threads. */
+static int g_spreading = 0;
 
 int shm_mpi_available(void) {
 #ifdef SHIMMY_HAVE_MPI
@@ -89,9 +94,61 @@ void shm_mpi_finalize(void) {
   g_joined = 0;
 }
 
-static void *slot_of(const shm_dist_job *job, size_t i) {
-  return (unsigned char *)job->base + i * job->slot_size;
+void shm_dist_put(shm_dist_buf *b, const void *bytes, size_t n) {
+  if (b->failed)
+    return;
+  if (b->len + n > b->cap) {
+    const size_t cap = 2 * (b->len + n) + 256;
+    unsigned char *d = realloc(b->data, cap);
+    if (!d) {
+      b->failed = 1;
+      return;
+    }
+    b->data = d;
+    b->cap = cap;
+  }
+  if (n)
+    memcpy(b->data + b->len, bytes, n);
+  b->len += n;
 }
+
+void shm_dist_get(shm_dist_reader *in, void *bytes, size_t n) {
+  const size_t k = n < in->left ? n : in->left;
+  if (k)
+    memcpy(bytes, in->p, k);
+  if (k < n)
+    memset((unsigned char *)bytes + k, 0, n - k);
+  in->p += k;
+  in->left -= k;
+}
+
+void shm_dist_put_str(shm_dist_buf *b, const char *s) {
+  const uint64_t n = s ? (uint64_t)strlen(s) + 1 : 0;
+  shm_dist_put(b, &n, sizeof n);
+  if (s)
+    shm_dist_put(b, s, (size_t)n);
+}
+
+char *shm_dist_get_str(shm_dist_reader *in) {
+  uint64_t n = 0;
+  shm_dist_get(in, &n, sizeof n);
+  if (n == 0 || n > in->left)
+    return NULL;
+  char *s = malloc((size_t)n);
+  if (s) {
+    memcpy(s, in->p, (size_t)n);
+    s[n - 1] = '\0';
+  }
+  in->p += n;
+  in->left -= (size_t)n;
+  return s;
+}
+
+static void *slot_of(const shm_dist_job *job, size_t i) {
+  return job->base ? (unsigned char *)job->base + i * job->slot_size : NULL;
+}
+
+static size_t weight_of(const shm_dist_job *job) { return job->weight ? job->weight : 1; }
 
 static void mark_ready(unsigned char *ready, size_t i) {
 #pragma omp atomic write seq_cst
@@ -123,18 +180,29 @@ static void emit(const shm_dist_job *job, const unsigned char *ready, size_t *ne
 static void run_item(const shm_dist_job *job, unsigned char *ready, size_t i, shm_progress *pr) {
   job->work(job->user, i, slot_of(job, i));
   mark_ready(ready, i);
-  shm_progress_step(pr, 1);
+  shm_progress_step(pr, weight_of(job));
+}
+
+static void run_local_item(const shm_dist_job *job, unsigned char *ready, size_t i,
+                           size_t *next_emit, shm_progress *pr) {
+  if (shm_progress_cancelled(pr))
+    return;
+  run_item(job, ready, i, pr);
+  if (omp_get_thread_num() == 0)
+    emit(job, ready, next_emit, pr);
 }
 
 static void run_local(const shm_dist_job *job, unsigned char *ready, shm_progress *pr) {
   size_t next_emit = job->first;
-#pragma omp parallel for schedule(dynamic, 1) num_threads(shm_progress_threads(pr))
-  for (size_t i = job->first; i < job->n; i++) {
-    if (shm_progress_cancelled(pr))
-      continue;
-    run_item(job, ready, i, pr);
-    if (omp_get_thread_num() == 0)
-      emit(job, ready, &next_emit, pr);
+  const int threads = shm_progress_threads(pr);
+  if (job->even) {
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (size_t i = job->first; i < job->n; i++)
+      run_local_item(job, ready, i, &next_emit, pr);
+  } else {
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+    for (size_t i = job->first; i < job->n; i++)
+      run_local_item(job, ready, i, &next_emit, pr);
   }
   emit(job, ready, &next_emit, pr);
 }
@@ -180,14 +248,24 @@ static void run_root(const shm_dist_job *job, unsigned char *ready, shm_progress
           MPI_Recv(buf, bytes, MPI_BYTE, st.MPI_SOURCE, TAG_REQ, MPI_COMM_WORLD,
                    MPI_STATUS_IGNORE);
           uint64_t head[2];
-          memcpy(head, buf, sizeof head);
+          shm_dist_reader in = {buf, (size_t)bytes};
+          shm_dist_get(&in, head, sizeof head);
           for (uint64_t k = 0; k < head[1]; k++) {
-            memcpy(slot_of(job, (size_t)(head[0] + k)),
-                   buf + sizeof head + k * job->slot_size, job->slot_size);
-            mark_ready(ready, (size_t)(head[0] + k));
+            const size_t i = (size_t)(head[0] + k);
+            uint64_t len = 0;
+            shm_dist_get(&in, &len, sizeof len);
+            const size_t take = len < in.left ? (size_t)len : in.left;
+            shm_dist_reader item = {in.p, take};
+            if (job->base)
+              shm_dist_get(&item, slot_of(job, i), job->slot_size);
+            else
+              job->unpack(job->user, i, &item);
+            in.p += take;
+            in.left -= take;
+            mark_ready(ready, i);
           }
           if (head[1])
-            shm_progress_step(pr, (size_t)head[1]);
+            shm_progress_step(pr, (size_t)head[1] * weight_of(job));
           uint64_t work[2] = {0, 0};
           if (!shm_progress_cancelled(pr)) {
             size_t start;
@@ -227,16 +305,15 @@ static void run_root(const shm_dist_job *job, unsigned char *ready, shm_progress
   emit(job, ready, &next_emit, pr);
 }
 
-/* Another rank: ask for chunks, run them, send the slots back. */
+/* Another rank: ask for chunks, run them, send the results back. */
 static void run_worker(const shm_dist_job *job, unsigned char *ready, shm_progress *pr) {
   uint64_t head[2] = {0, 0};
-  unsigned char *buf = malloc(sizeof head);
-  if (!buf)
-    abort();
-  memcpy(buf, head, sizeof head);
-  size_t len = sizeof head;
+  shm_dist_buf buf = {NULL, 0, 0, 0};
+  shm_dist_put(&buf, head, sizeof head);
   for (;;) {
-    MPI_Send(buf, (int)len, MPI_BYTE, 0, TAG_REQ, MPI_COMM_WORLD);
+    if (buf.failed)
+      abort(); /* no way to go on with the job: rank 0 waits for the results */
+    MPI_Send(buf.data, (int)buf.len, MPI_BYTE, 0, TAG_REQ, MPI_COMM_WORLD);
     uint64_t work[2];
     MPI_Recv(work, 2, MPI_UINT64_T, 0, TAG_WORK, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     if (work[1] == 0)
@@ -245,17 +322,23 @@ static void run_worker(const shm_dist_job *job, unsigned char *ready, shm_progre
 #pragma omp parallel for schedule(dynamic, 1) num_threads(shm_progress_threads(pr))
     for (size_t k = 0; k < count; k++)
       run_item(job, ready, start + k, pr);
-    len = sizeof head + count * job->slot_size;
-    unsigned char *nb = realloc(buf, len);
-    if (!nb)
-      abort();
-    buf = nb;
-    head[0] = work[0];
-    head[1] = work[1];
-    memcpy(buf, head, sizeof head);
-    memcpy(buf + sizeof head, slot_of(job, start), count * job->slot_size);
+    buf.len = 0;
+    shm_dist_put(&buf, work, sizeof work);
+    for (size_t k = 0; k < count; k++) {
+      const size_t at = buf.len;
+      uint64_t len = 0;
+      shm_dist_put(&buf, &len, sizeof len);
+      if (job->base)
+        shm_dist_put(&buf, slot_of(job, start + k), job->slot_size);
+      else
+        job->pack(job->user, start + k, &buf);
+      if (!buf.failed) {
+        len = (uint64_t)(buf.len - at - sizeof len);
+        memcpy(buf.data + at, &len, sizeof len);
+      }
+    }
   }
-  free(buf);
+  free(buf.data);
 }
 #endif
 
@@ -265,12 +348,17 @@ shm_status shm_distribute(const shm_dist_job *job, shm_progress *pr, shm_error *
     return shm_error_set(err, SHM_ENOMEM, "out of memory (%zu items)", job->n);
 #ifdef SHIMMY_HAVE_MPI
   const int size = shm_mpi_size();
-  if (size > 1 && shm_mpi_rank() == 0)
+  int nested;
+#pragma omp atomic capture
+  nested = g_spreading++;
+  if (size > 1 && !nested && shm_mpi_rank() == 0)
     run_root(job, ready, pr, size);
-  else if (size > 1)
+  else if (size > 1 && !nested)
     run_worker(job, ready, pr);
   else
     run_local(job, ready, pr);
+#pragma omp atomic
+  g_spreading--;
 #else
   run_local(job, ready, pr);
 #endif

@@ -1,11 +1,13 @@
 /* eig.c: the eigenvalue study (shimmy/study_eig.h): the eigenvalues of the
  * Jacobian at the equilibrium (shm_linear_eig) at every point of a grid of
- * up to two parameter sweeps, the points in parallel. */
+ * up to two parameter sweeps, the points in parallel on threads or MPI
+ * ranks (distribute.h). */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "distribute.h"
 #include "progress.h"
 #include "si_value.h"
 #include "shimmy/linear.h"
@@ -100,13 +102,14 @@ static shm_eig_sweep_result *result_alloc(const shm_eig_sweep_options *o, size_t
     ok = copy_sweep(&o->sweep[s], &r->sweep[s]) == SHM_OK;
     r->n_sweeps = s + 1;
   }
-  r->value = malloc((o->n_sweeps ? np * o->n_sweeps : 1) * sizeof *r->value);
-  r->re = malloc(np * ns * sizeof *r->re);
-  r->im = malloc(np * ns * sizeof *r->im);
-  r->max_re = malloc(np * sizeof *r->max_re);
-  r->stable = malloc(np * sizeof *r->stable);
-  r->n_unstable = malloc(np * sizeof *r->n_unstable);
-  r->status = malloc(np * sizeof *r->status);
+  /* zeros: the points another rank computed (distribute.h) */
+  r->value = calloc(o->n_sweeps ? np * o->n_sweeps : 1, sizeof *r->value);
+  r->re = calloc(np * ns, sizeof *r->re);
+  r->im = calloc(np * ns, sizeof *r->im);
+  r->max_re = calloc(np, sizeof *r->max_re);
+  r->stable = calloc(np, sizeof *r->stable);
+  r->n_unstable = calloc(np, sizeof *r->n_unstable);
+  r->status = calloc(np, sizeof *r->status);
   r->message = calloc(np, sizeof *r->message);
   if (!ok || !r->value || !r->re || !r->im || !r->max_re || !r->stable || !r->n_unstable ||
       !r->status || !r->message) {
@@ -147,6 +150,47 @@ static void eig_point(const shm_params *ps, shm_eig_sweep_result *r, size_t k) {
   r->n_unstable[k] = unstable;
 }
 
+typedef struct {
+  const shm_params *ps;
+  shm_eig_sweep_result *r;
+} eig_job;
+
+static void eig_work(void *user, size_t k, void *slot) {
+  (void)slot;
+  const eig_job *j = user;
+  eig_point(j->ps, j->r, k);
+}
+
+/* Point k's results between MPI ranks, in the order of the fields. */
+static void eig_pack(void *user, size_t k, shm_dist_buf *b) {
+  const shm_eig_sweep_result *r = ((const eig_job *)user)->r;
+  const size_t ns = r->n_states, nsw = r->n_sweeps;
+  shm_dist_put(b, &r->value[k * nsw], nsw * sizeof *r->value);
+  shm_dist_put(b, &r->re[k * ns], ns * sizeof *r->re);
+  shm_dist_put(b, &r->im[k * ns], ns * sizeof *r->im);
+  shm_dist_put(b, &r->max_re[k], sizeof *r->max_re);
+  shm_dist_put(b, &r->stable[k], sizeof *r->stable);
+  shm_dist_put(b, &r->n_unstable[k], sizeof *r->n_unstable);
+  shm_dist_put(b, &r->status[k], sizeof *r->status);
+  shm_dist_put_str(b, r->message[k]);
+}
+
+static void eig_unpack(void *user, size_t k, shm_dist_reader *in) {
+  shm_eig_sweep_result *r = ((eig_job *)user)->r;
+  const size_t ns = r->n_states, nsw = r->n_sweeps;
+  shm_dist_get(in, &r->value[k * nsw], nsw * sizeof *r->value);
+  shm_dist_get(in, &r->re[k * ns], ns * sizeof *r->re);
+  shm_dist_get(in, &r->im[k * ns], ns * sizeof *r->im);
+  shm_dist_get(in, &r->max_re[k], sizeof *r->max_re);
+  shm_dist_get(in, &r->stable[k], sizeof *r->stable);
+  shm_dist_get(in, &r->n_unstable[k], sizeof *r->n_unstable);
+  shm_dist_get(in, &r->status[k], sizeof *r->status);
+  r->message[k] = shm_dist_get_str(in);
+}
+
+/* Points per MPI request: a point costs microseconds. */
+#define EIG_CHUNK 256
+
 shm_status shm_eig_sweep_run(const shm_params *ps, const shm_eig_sweep_options *o,
                              shm_eig_sweep_result **out, shm_error *err) {
   *out = NULL;
@@ -162,15 +206,10 @@ shm_status shm_eig_sweep_run(const shm_params *ps, const shm_eig_sweep_options *
     return shm_error_set(err, SHM_ENOMEM, "eig: out of memory for %zu points", np);
   shm_progress pr;
   shm_progress_begin(&pr, &o->control, np);
-  const long lnp = (long)np;
-#pragma omp parallel for schedule(static) num_threads(shm_progress_threads(&pr))
-  for (long k = 0; k < lnp; k++) {
-    if (shm_progress_cancelled(&pr))
-      continue;
-    eig_point(ps, r, (size_t)k);
-    shm_progress_step(&pr, 1);
-  }
-  st = shm_progress_end(&pr, err);
+  eig_job job = {ps, r};
+  const shm_dist_job dj = {.n = np, .chunk = EIG_CHUNK, .work = eig_work, .user = &job,
+                           .pack = eig_pack, .unpack = eig_unpack, .even = 1};
+  st = shm_distribute(&dj, &pr, err);
   if (st != SHM_OK) {
     shm_eig_sweep_free(r);
     return st;
