@@ -9,7 +9,9 @@
  * On rank 0, OpenMP thread 0 serves the requests (polling, with a short
  * sleep so that it leaves the core to the computing threads) while its
  * other threads take single items from the same counter; with one thread,
- * thread 0 computes an item between polls. Items finish in any order; the
+ * thread 0 computes an item between polls. Every rank leaves a job through
+ * a barrier, so that the messages of two jobs never mix. Items finish in
+ * any order; the
  * done callback sees them in index order. The results are bytes as the
  * computing rank holds them, so every rank must run the same binary (as
  * mpirun does). */
@@ -357,6 +359,10 @@ shm_status shm_distribute(const shm_dist_job *job, shm_progress *pr, shm_error *
     run_worker(job, ready, pr);
   else
     run_local(job, ready, pr);
+  /* No rank's first request of the next job may reach rank 0 while it
+   * still serves this one. */
+  if (size > 1 && !nested)
+    MPI_Barrier(MPI_COMM_WORLD);
 #pragma omp atomic
   g_spreading--;
 #else
