@@ -7,9 +7,10 @@
  *     (the slot, or what pack wrote); count 0 on the first request;
  *   0 -> worker, tag WORK: [start, count], the next chunk; count 0: stop.
  * On rank 0, OpenMP thread 0 serves the requests (polling, with a short
- * sleep so that it leaves the core to the computing threads) while its
- * other threads take single items from the same counter; with one thread,
- * thread 0 computes an item between polls. Every rank leaves a job through
+ * sleep so that it leaves the core to the computing threads) while the
+ * `threads` others take single items from the same counter: an extra
+ * thread, so that a request is answered within a poll, not after an item
+ * (which would leave the asking rank idle for up to an item's time). Every rank leaves a job through
  * a barrier, so that the messages of two jobs never mix. Items finish in
  * any order; the
  * done callback sees them in index order. The results are bytes as the
@@ -222,7 +223,7 @@ static void run_root(const shm_dist_job *job, unsigned char *ready, shm_progress
                      int size) {
   size_t next = job->first, next_emit = job->first;
   int active = size - 1;
-  const int threads = shm_progress_threads(pr);
+  const int threads = shm_progress_threads(pr) + 1; /* the server and the computing ones */
 #pragma omp parallel num_threads(threads)
   {
     if (omp_get_thread_num() == 0) {
@@ -281,12 +282,6 @@ static void run_root(const shm_dist_job *job, unsigned char *ready, shm_progress
           MPI_Send(work, 2, MPI_UINT64_T, st.MPI_SOURCE, TAG_WORK, MPI_COMM_WORLD);
           if (work[1] == 0)
             active--;
-        } else if (threads == 1 && handed < job->n && !shm_progress_cancelled(pr)) {
-          size_t i;
-#pragma omp atomic capture
-          i = next++;
-          if (i < job->n)
-            run_item(job, ready, i, pr);
         } else {
           pause_briefly();
         }
