@@ -5,7 +5,8 @@
  *   worker -> 0, tag REQ: [start, count] (two uint64), then for each of the
  *     count items of its last chunk its result as [length (uint64), bytes]
  *     (the slot, or what pack wrote); count 0 on the first request;
- *   0 -> worker, tag WORK: [start, count], the next chunk; count 0: stop.
+ *   0 -> worker, tag WORK: [start, count], the next chunk (guided: see
+ *     chunk_size); count 0: stop.
  * On rank 0, OpenMP thread 0 serves the requests (polling, with a short
  * sleep so that it leaves the core to the computing threads) while the
  * `threads` others take single items from the same counter: an extra
@@ -218,6 +219,16 @@ static void pause_briefly(void) {
   nanosleep(&ts, NULL);
 }
 
+/* Guided self-scheduling (Polychronopoulos and Kuck, IEEE Trans. Computers
+ * C-36, 1987): a request gets a quarter of the remaining items' fair share
+ * per rank, at least job->chunk: few messages while much is left, small
+ * chunks at the end, where they even out the ranks' finishing times. */
+static size_t chunk_size(const shm_dist_job *job, size_t handed, int size) {
+  const size_t left = handed < job->n ? job->n - handed : 0;
+  const size_t share = left / (4 * (size_t)size);
+  return share > job->chunk ? share : job->chunk;
+}
+
 /* Rank 0: serve the other ranks' requests and compute items itself. */
 static void run_root(const shm_dist_job *job, unsigned char *ready, shm_progress *pr,
                      int size) {
@@ -271,12 +282,13 @@ static void run_root(const shm_dist_job *job, unsigned char *ready, shm_progress
             shm_progress_step(pr, (size_t)head[1] * weight_of(job));
           uint64_t work[2] = {0, 0};
           if (!shm_progress_cancelled(pr)) {
+            const size_t want = chunk_size(job, handed, size);
             size_t start;
 #pragma omp atomic capture
-            { start = next; next += job->chunk; }
+            { start = next; next += want; }
             if (start < job->n) {
               work[0] = start;
-              work[1] = job->n - start < job->chunk ? job->n - start : job->chunk;
+              work[1] = job->n - start < want ? job->n - start : want;
             }
           }
           MPI_Send(work, 2, MPI_UINT64_T, st.MPI_SOURCE, TAG_WORK, MPI_COMM_WORLD);

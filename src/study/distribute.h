@@ -18,10 +18,12 @@
  * 1), e.g. the points of a row.
  *
  * Without MPI (or one rank): an OpenMP loop, dynamic schedule, one item at
- * a time, or, with `even` (items that cost alike), equal shares in order. With ranks: rank 0 hands out chunks of `chunk` items on request
- * and, between requests, computes single items itself; the other ranks run
- * each chunk on their OpenMP threads and send the packed results back with
- * their next request. On ranks other than 0 the results of items they did
+ * a time, or, with `even` (items that cost alike), equal shares in order.
+ * With ranks: rank 0 hands out chunks on request (guided: a quarter of the
+ * remaining items' share per rank, at least `chunk` items) from one thread
+ * and computes single items on its others; the other ranks run each chunk
+ * on their OpenMP threads and send the packed results back with their next
+ * request. On ranks other than 0 the results of items they did
  * not run are left as they were, and done is never called. A job started
  * while another runs (a study inside an item, e.g. a batch gear's cycles)
  * runs on the threads of its process only.
