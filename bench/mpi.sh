@@ -6,7 +6,9 @@
 # CPU time (user + sys, from /usr/bin/time around every rank): the sum is the
 # work with the distribution's overhead, the largest is the wall time the job
 # would take with a core per rank (what the load balance allows whatever else
-# runs on the machine). The load average is printed with each run.
+# runs on the machine). The load average is printed with each run. The ranks
+# are not bound to cores (--bind-to none): on a machine shared with other work
+# a bound rank waits for its one core however busy it is.
 set -eu
 SHIMMY="$1"
 R="${2:-3}"
@@ -25,7 +27,7 @@ measure() { # label n cmd...: n = 0 one process, else mpirun -n n
   if [ "$n" = 0 ]; then
     /usr/bin/time -f "%U %S" -o "$TMP/rank.0" "$@" --out "$TMP/out0.csv" >/dev/null 2>&1
   else
-    mpirun --oversubscribe -n "$n" bash -c \
+    mpirun --oversubscribe --bind-to none -n "$n" bash -c \
       '/usr/bin/time -f "%U %S" -o "$0/rank.$OMPI_COMM_WORLD_RANK" "$@"' "$TMP" "$@" \
       --out "$TMP/out$n.csv" >/dev/null 2>&1
   fi

@@ -38,6 +38,11 @@
  * Ownership: the result belongs to the caller (shm_boundary_study_free); it
  * does not point into the options or the parameter set, except for the
  * static texts of the model's closed form (closed_formula, points' note).
+ * Across machines: under MPI (shimmy/distribute.h) every rank calls
+ * shm_boundary_study_run alike; the numerical method's family values are
+ * spread over the ranks and only rank 0's result is complete (the closed
+ * form, milliseconds of work, is computed on every rank).
+ *
  * Thread safety: as every study (study.h): the families run in parallel on
  * control.threads threads, each family's computation is sequential, so the
  * numbers are the same whatever the thread count; the study does not modify

@@ -49,6 +49,11 @@
  * shm_df_run, not kept). The result owns all its arrays; shm_df_free
  * releases it (NULL-safe).
  *
+ * Across machines: under MPI (shimmy/distribute.h) every rank calls
+ * shm_df_run alike; the grid points are spread over the ranks and only rank
+ * 0's result is complete (the other ranks' hold their own points; the
+ * tables are computed on every rank).
+ *
  * Thread safety. shm_df_run does not modify ps or the options and may run
  * concurrently with other studies; points run in parallel on
  * control.threads OpenMP threads, and the numbers are identical whatever

@@ -61,6 +61,11 @@
  * range or too many points, SHM_ENOMEM, SHM_ECANCELED; the message names the
  * option (e.g. "eig: sweep[1]: ...").
  *
+ * Across machines: under MPI (shimmy/distribute.h) every rank calls
+ * shm_eig_sweep_run alike; the points are spread over the ranks and only
+ * rank 0's result is complete (the other ranks' hold their own points, the
+ * rest zero).
+ *
  * Thread safety: as every study (shimmy/study.h). */
 #ifndef SHIMMY_STUDY_EIG_H
 #define SHIMMY_STUDY_EIG_H

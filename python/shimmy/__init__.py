@@ -11,7 +11,10 @@ The functions compute what the command line `shimmy simulate`, `eig`,
 `critical` and `limit-cycle` compute, with the same numbers, and return
 dataclasses of numpy arrays (to_pandas() where pandas is installed). Studies
 release the GIL, run OpenMP threads (threads=) and stop on Ctrl-C with
-KeyboardInterrupt. Bad input raises InputError or ParameterError (both
+KeyboardInterrupt. Under mpirun, after mpi_init(), eig and limit_cycles
+spread their points over the ranks (shimmy/distribute.h): every rank calls
+them alike, and rank 0 (mpi_rank() == 0) alone gets the whole result. Bad
+input raises InputError or ParameterError (both
 ValueError) naming it; a numerical failure ComputationError with the
 library's message."""
 from ._errors import ComputationError, InputError, ParameterError
@@ -21,9 +24,11 @@ from ._simulate import Simulation, methods, simulate
 from ._eig import Eig, eig
 from ._critical import Critical, critical
 from ._cycles import LimitCycles, limit_cycles
+from ._mpi import mpi_available, mpi_finalize, mpi_init, mpi_rank, mpi_size
 
 __version__ = _ffi.string(_lib.shm_version()).decode()
 
 __all__ = ["ComputationError", "Critical", "Eig", "Gear", "InputError", "LimitCycles", "Model",
            "Param", "ParamTable", "ParameterError", "Simulation", "critical", "eig",
-           "limit_cycles", "methods", "models", "simulate"]
+           "limit_cycles", "methods", "models", "mpi_available", "mpi_finalize", "mpi_init",
+           "mpi_rank", "mpi_size", "simulate"]

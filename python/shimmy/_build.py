@@ -25,6 +25,11 @@ typedef int... shm_status;
 typedef struct { shm_status status; char msg[...]; ...; } shm_error;
 const char *shm_strerror(int status);
 const char *shm_version(void);
+int shm_mpi_available(void);
+int shm_mpi_init(int *argc, char ***argv);
+int shm_mpi_rank(void);
+int shm_mpi_size(void);
+void shm_mpi_finalize(void);
 
 typedef struct { const char *name; const char *unit; const char *description; ...; } shm_var_info;
 typedef struct {
