@@ -215,7 +215,7 @@ static void run_local(const shm_dist_job *job, unsigned char *ready, shm_progres
 enum { TAG_REQ = 7301, TAG_WORK = 7302 };
 
 static void pause_briefly(void) {
-  const struct timespec ts = {0, 200000}; /* 0.2 ms */
+  const struct timespec ts = {0, 1000000}; /* 1 ms: with guided chunks requests are few */
   nanosleep(&ts, NULL);
 }
 
