@@ -192,12 +192,16 @@ static void buffers(void) {
   free(b.data);
 }
 
-/* This program again under mpirun -n 3; 0 if it passed there. */
+/* This program again under mpirun -n 3; 0 if it passed there. In the
+ * sanitizer build the ranks run without leak checks: Open MPI's own
+ * allocations (MPI_Init, its dlopen'ed components) are never freed, and
+ * the ones from components already closed cannot be told apart by name. */
 static int run_under_mpirun(const char *self) {
   char cmd[2048];
   snprintf(cmd, sizeof cmd,
            "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
-           "OMPI_MCA_rmaps_base_oversubscribe=1 mpirun --oversubscribe -n 3 '%s' --mpi",
+           "OMPI_MCA_rmaps_base_oversubscribe=1 ASAN_OPTIONS=detect_leaks=0 "
+           "mpirun --oversubscribe -n 3 '%s' --mpi",
            self);
   return system(cmd);
 }

@@ -112,7 +112,9 @@ sig SIGINT 1 130 "$SHIMMY" simulate --init psi=0.01 --t-end 20000 --out "$TMP/s/
 echo old >"$TMP/s/lc.csv"
 sig SIGTERM 1 143 "$SHIMMY" limit-cycle --sweep V=10:100:400 --out "$TMP/s/lc.csv" && ok || bad "limit-cycle SIGTERM"
 sig SIGHUP 2 129 "$SHIMMY" report --out "$TMP/s/rep" && ok || bad "report SIGHUP"
-if [ "$(ls "$TMP/s")" = "$(printf 'lc.csv\nsim.csv')" ]; then ok; else bad "left behind: $(ls "$TMP/s" | tr '\n' ' ')"; fi
+# limit-cycle streams its rows into lc.csv.part, kept for --resume (docs/scaling.md)
+if [ "$(ls "$TMP/s")" = "$(printf 'lc.csv\nlc.csv.part\nsim.csv')" ]; then ok; else bad "left behind: $(ls "$TMP/s" | tr '\n' ' ')"; fi
+grep -q '^# ' "$TMP/s/lc.csv.part" && ok || bad "lc.csv.part holds no head for --resume"
 if [ "$(cat "$TMP/s/sim.csv" "$TMP/s/lc.csv")" = "$(printf 'old\nold')" ]; then ok; else bad "older files changed"; fi
 
 finish
