@@ -41,13 +41,6 @@ typedef struct {
   const char *const *ids;
 } batch_stream;
 int batch_stream_gear(void *user, const shm_batch_result *r, size_t gear);
-/* The head this run writes, as text (for --resume's check; malloc'd). */
-char *batch_head_text(const shm_batch_result *r, const shm_params *ps,
-                      const shm_batch_options *o, size_t *len);
-/* --resume: the rows of FILE.part already written after a head equal to
- * this run's; the file is cut after the last whole row. */
-int batch_resume_rows(const char *part, const char *head, size_t head_len, size_t n_gears,
-                      size_t *done);
 /* The tolerance study's summary of a --sample run: --summary FILE (or the
  * probability of shimmy on standard error) and the ranking figure --plot.
  * notes: the seed's and the distributions' lines of the summary's CSV. */

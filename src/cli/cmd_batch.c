@@ -10,6 +10,19 @@
 
 #include "batch_cli.h"
 #include "boundary_cli.h"
+#include "resume.h"
+
+/* The head of the CSV (cli_head_text). */
+typedef struct {
+  const shm_batch_result *r;
+  const shm_params *ps;
+  const shm_batch_options *o;
+} head_ctx;
+
+static void write_head(shm_csv *csv, const void *user) {
+  const head_ctx *h = user;
+  shm_batch_csv_head(csv, h->r, h->ps, h->o);
+}
 
 static int parse_speeds(const shm_model *m, size_t vp, const char *s, shm_batch_options *o) {
   char buf[1024];
@@ -110,10 +123,10 @@ static int run_batch(const cli_common *common, const cli_args *args) {
   /* The head needs the resolved options: a run of no gears' worth (first = n). */
   shm_error err;
   shm_batch_result *r = NULL;
-  char part[1100] = "";
   size_t head_len = 0;
   char *head = NULL;
-  FILE *pf = NULL;
+  cli_stream out;
+  memset(&out, 0, sizeof out);
   batch_stream sc = {NULL, ps, &o, (const char *const *)t.id};
   if (rc == CLI_OK) {
     o.first = o.n_gears;
@@ -122,31 +135,16 @@ static int run_batch(const cli_common *common, const cli_args *args) {
     o.first = 0;
   }
   if (rc == CLI_OK && root) {
-    if (common->out && strcmp(common->out, "-") != 0) {
-      snprintf(part, sizeof part, "%s.part", common->out);
-      head = batch_head_text(r, ps, &o, &head_len);
-      if (!head)
-        rc = cli_error(CLI_FAIL, "batch: out of memory");
-      if (rc == CLI_OK && resume)
-        rc = batch_resume_rows(part, head, head_len, o.n_gears, &o.first);
-      if (rc == CLI_OK) {
-        pf = fopen(part, o.first ? "a" : "w");
-        if (!pf)
-          rc = cli_error(CLI_FAIL, "%s: cannot open (%s)", part, strerror(errno));
-      }
-      if (rc == CLI_OK && !(sc.csv = shm_csv_open_stream(pf, &err)))
-        rc = cli_report(&err);
-      if (rc == CLI_OK && o.first == 0)
-        shm_batch_csv_head(sc.csv, r, ps, &o);
-    } else {
-      if (!(sc.csv = shm_csv_open(NULL, &err)))
-        rc = cli_report(&err);
-      else
-        shm_batch_csv_head(sc.csv, r, ps, &o);
-    }
+    const head_ctx hc = {r, ps, &o};
+    if (!(head = cli_head_text(write_head, &hc, &head_len)))
+      rc = cli_error(CLI_FAIL, "batch: out of memory");
+    if (rc == CLI_OK)
+      rc = cli_stream_open(&out, common->out, resume, head, head_len, o.n_gears, 1);
+    o.first = out.done;
+    sc.csv = out.csv;
     if (rc == CLI_OK && o.first)
       fprintf(stderr, "shimmy: note: --resume: %zu of %zu gears already in %s\n", o.first,
-              o.n_gears, part);
+              o.n_gears, out.part);
   }
   shm_batch_free(r);
   r = NULL;
@@ -159,18 +157,8 @@ static int run_batch(const cli_common *common, const cli_args *args) {
     if (shm_batch_run(ps, &o, &r, &err) != SHM_OK)
       rc = cli_report(&err);
   }
-  if (sc.csv) {
-    if (rc == CLI_OK) {
-      if (shm_csv_close(sc.csv, &err) != SHM_OK)
-        rc = cli_report(&err);
-    } else {
-      shm_csv_abort(sc.csv);
-    }
-  }
-  if (pf && fclose(pf) != 0 && rc == CLI_OK)
-    rc = cli_error(CLI_FAIL, "%s: write error", part);
-  if (rc == CLI_OK && part[0] && rename(part, common->out) != 0)
-    rc = cli_error(CLI_FAIL, "%s: cannot rename into place (%s)", common->out, strerror(errno));
+  if (root)
+    rc = cli_stream_close(&out, common->out, rc);
   /* rows that failed: by row and column */
   size_t n_bad = 0;
   for (size_t i = 0; rc == CLI_OK && root && i < o.n_gears; i++) {
