@@ -7,6 +7,7 @@
 #include "shimmy/model.h"
 #include "shimmy/ode.h"
 #include "shimmy/params.h"
+#include "shimmy/study.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -53,6 +54,18 @@ shm_status shm_simulate_history(const shm_model *model, const double *p,
                                 const double *x0, double t_end, double dt, shm_history **out,
                                 shm_error *err);
 void shm_history_free(shm_history *h); /* NULL-safe */
+
+/* The same with progress and cancellation (shimmy/study.h's control):
+ * control->progress, if set, is called on the calling thread with (user,
+ * samples kept, samples of the whole run) at most every 0.05 s of wall-clock
+ * time; a non-zero return stops the run: SHM_ECANCELED, *out NULL. The
+ * samples do not depend on the calls. control->threads is not used (one
+ * integration is sequential). control NULL: shm_simulate_history. */
+shm_status shm_simulate_history_ctl(const shm_model *model, const double *p,
+                                    const shm_ode_method *method, const shm_ode_options *opt,
+                                    const double *x0, double t_end, double dt,
+                                    const shm_study_control *control, shm_history **out,
+                                    shm_error *err);
 
 /* ---- CSV of a time history (src/output/simulate_csv.c) ---------------------
  * Provenance ('#' lines with `settings`), a units line, the header t, the
