@@ -69,7 +69,7 @@ if(SHIMMY_PYTHON)
     add_test(NAME python_${name}
              COMMAND ${SHIMMY_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${src})
     set_tests_properties(python_${name} PROPERTIES ENVIRONMENT
-      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SHIMMY_CLI=$<TARGET_FILE:shimmy>;PYTHONDONTWRITEBYTECODE=1")
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SHIMMY_CLI=$<TARGET_FILE:shimmy>;PYTHONDONTWRITEBYTECODE=1;SHIMMY_INCLUDE=${PROJECT_SOURCE_DIR}/include:${PROJECT_BINARY_DIR}/include;MPLBACKEND=Agg")
   endforeach()
 endif()
 

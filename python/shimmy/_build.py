@@ -35,18 +35,25 @@ typedef struct {
 #define SHM_PARAM_HI_OPEN ...
 #define SHM_PARAM_DERIVED ...
 #define SHM_PARAM_INTEGER ...
+typedef struct { const char *name; const char *input; const char *input_unit; ...; }
+  shm_nonlinearity;
 typedef struct shm_model {
   const char *name; const char *description;
   size_t n_states; const shm_var_info *states;
   size_t n_params; const shm_param_info *params;
   size_t n_outputs; const shm_var_info *outputs;
+  size_t n_nonlin; const shm_nonlinearity *nonlin;
   ...;
 } shm_model;
 size_t shm_model_count(void);
 const shm_model *shm_model_at(size_t i);
 const shm_model *shm_model_find(const char *name);
+int shm_model_is_plugin_path(const char *name);
+shm_status shm_model_load(const char *path, const shm_model **model, void **handle,
+                          shm_error *err);
 typedef int... shm_role;
 #define SHM_ROLE_SPEED ...
+#define SHM_ROLE_TORSION_DAMPING ...
 long shm_model_role(const shm_model *m, shm_role role);
 int shm_model_initial_state(const shm_model *m, const double *p, double *x);
 int shm_model_equilibrium(const shm_model *m, const double *p, double *x);
@@ -59,6 +66,8 @@ shm_status shm_params_set(shm_params *ps, const char *name, double value, const 
 shm_status shm_params_load_ini(shm_params *ps, const char *path, shm_error *err);
 shm_status shm_params_finish(shm_params *ps, shm_error *err);
 double shm_param_to_display(const shm_model *model, size_t i, double si);
+double shm_param_to_si(const shm_model *model, size_t i, double display);
+shm_status shm_param_check_value(const shm_model *model, size_t i, double value, shm_error *err);
 shm_status shm_params_lookup(const shm_model *model, const char *name, const char *what,
                              size_t *index, shm_error *err);
 
@@ -91,6 +100,11 @@ shm_status shm_simulate_history(const shm_model *model, const double *p,
                                 const shm_ode_method *method, const shm_ode_options *opt,
                                 const double *x0, double t_end, double dt, shm_history **out,
                                 shm_error *err);
+shm_status shm_simulate_history_ctl(const shm_model *model, const double *p,
+                                    const shm_ode_method *method, const shm_ode_options *opt,
+                                    const double *x0, double t_end, double dt,
+                                    const shm_study_control *control, shm_history **out,
+                                    shm_error *err);
 void shm_history_free(shm_history *h);
 
 #define SHM_EIG_MAX_SWEEPS ...
@@ -161,6 +175,179 @@ shm_cycles_options shm_cycles_options_default(void);
 shm_status shm_cycles_run(const shm_params *ps, const shm_cycles_options *o,
                           shm_cycles_result **out, shm_error *err);
 void shm_cycles_free(shm_cycles_result *r);
+
+/* study_df.h */
+#define SHM_DF_MAX_SWEEPS ...
+#define SHM_DF_APPROX_EXACT ...
+#define SHM_DF_APPROX_POLY ...
+typedef struct { size_t degree; double a_lo; double a_hi; size_t n_samples; int pin_zero; ...; }
+  shm_df_fit_options;
+typedef struct { size_t degree; double c[...]; double a_lo, a_hi; double max_err; ...; } shm_df_poly;
+typedef struct { double a_min; double a_max; size_t n_scan; ...; } shm_hb_options;
+typedef struct {
+  double amplitude; double omega; int stable; double dre_da; size_t n_states, n_inputs;
+  double state_amp[...]; double state_phase[...]; double x_eq[...]; ...;
+} shm_hb_cycle;
+typedef struct {
+  shm_settle_outcome outcome; double psi_amp; double alpha_amp; double period; double omega;
+  double t_end; size_t cycles; double rel_change; double growth_rate; ...;
+} shm_settle_result;
+typedef struct { double t_max; double settle_tol; size_t n_agree; double decay_tol; ...; }
+  shm_settle_options;
+typedef struct {
+  size_t n_sweeps; const shm_sweep *sweeps; const shm_sweep *family; int approx;
+  shm_df_fit_options fit; int fit_range_given; shm_hb_options hb; int compare_sim;
+  double sim_start[2]; shm_settle_options settle; long sim_section_state; long sim_amp_output;
+  const shm_ode_method *method; shm_ode_options ode; size_t table_samples; double table_a_max;
+  shm_study_control control; ...;
+} shm_df_options;
+typedef struct {
+  size_t n_dims; int has_family; size_t dim_param[...]; size_t dim_n[...]; size_t n_points;
+  double *point_value; shm_error *point_error; size_t *n_cycles; size_t *first_cycle;
+  size_t n_cycles_total; shm_hb_cycle *cycles; size_t n_states; int compare_sim;
+  size_t sim_section_state; long sim_amp_output; double sim_start[2]; shm_settle_result *sim;
+  size_t n_laws; size_t n_table; double *table_amp; double *table_exact; double *table_fit;
+  int *law_finite_at_zero; shm_df_poly *law_fit; shm_error *law_fit_error; ...;
+} shm_df_result;
+shm_df_options shm_df_options_default(void);
+shm_status shm_df_run(const shm_params *ps, const shm_df_options *o, shm_df_result **out,
+                      shm_error *err);
+void shm_df_free(shm_df_result *r);
+
+/* study_boundary.h */
+typedef struct {
+  size_t scan_nx, scan_ny; double step_init; double step_max; int want_complex; int want_real;
+  ...;
+} shm_boundary_options;
+typedef struct { double x, y, omega; double nx, ny; int n_unstable_lo, n_unstable_hi; ...; }
+  shm_boundary_point;
+typedef int... shm_boundary_end;
+typedef struct {
+  shm_boundary_kind kind; size_t n; shm_boundary_point *pt; int closed; shm_boundary_end end[2];
+  char end_msg[2][200]; ...;
+} shm_boundary_branch;
+typedef struct { double x, y; int n_unstable; size_t nodes; ...; } shm_boundary_region;
+typedef struct { shm_boundary_kind kind; double x, y, omega; char reason[...]; ...; }
+  shm_boundary_failure;
+typedef struct {
+  size_t n_branches; shm_boundary_branch *branch; size_t n_regions; shm_boundary_region *region;
+  size_t n_failures; shm_boundary_failure *failure; size_t scan_nx, scan_ny;
+  double *scan_x, *scan_y; int *scan_n_unstable; double *scan_max_re; ...;
+} shm_boundary_result;
+const char *shm_boundary_kind_name(shm_boundary_kind kind);
+const char *shm_boundary_end_name(shm_boundary_end end);
+#define SHM_BOUNDARY_STUDY_MAX_FAMILY ...
+typedef struct {
+  size_t x, y; double x_lo, x_hi, y_lo, y_hi; int clip_open_ends; size_t family_param;
+  size_t n_family; const double *family; int closed_form; size_t closed_points;
+  shm_boundary_options trace; shm_study_control control; ...;
+} shm_boundary_study_options;
+typedef struct {
+  double x, y; double omega; shm_boundary_kind kind; int branch; int valid; int in_box;
+  const char *note; ...;
+} shm_boundary_closed_point;
+typedef struct {
+  double value; shm_boundary_result trace; size_t n_closed; shm_boundary_closed_point *closed;
+  ...;
+} shm_boundary_study_family;
+typedef struct {
+  int closed_form; size_t x, y; double x_lo, x_hi, y_lo, y_hi; char note[2][400];
+  size_t family_param; size_t n_family; shm_boundary_study_family *family;
+  const char *closed_formula; ...;
+} shm_boundary_study_result;
+shm_boundary_study_options shm_boundary_study_options_default(void);
+shm_status shm_boundary_study_run(const shm_params *ps, const shm_boundary_study_options *o,
+                                  shm_boundary_study_result **out, shm_error *err);
+void shm_boundary_study_free(shm_boundary_study_result *r);
+
+/* study_continue.h */
+typedef int... shm_point_type;
+typedef int... shm_branch_kind;
+#define SHM_PT_REGULAR ...
+#define SHM_PT_MX ...
+#define SHM_BRANCH_EQUILIBRIA ...
+const char *shm_point_type_label(shm_point_type t);
+const char *shm_point_type_description(shm_point_type t);
+typedef struct {
+  shm_point_type type; int stable; double param; double param2; double omega; double period;
+  double max_re; double max_mult; double trivial_dev; double l1; size_t n_unstable; ...;
+} shm_cont_point;
+typedef struct {
+  shm_branch_kind kind; size_t n_states, n_vars; size_t n; shm_cont_point *pt; double *x;
+  double *xmin, *xmax; size_t ip, ip2; char stop_reason[...]; ...;
+} shm_branch;
+typedef struct { const shm_ode_method *method; shm_ode_options ode; ...; } shm_orbit_options;
+typedef struct {
+  double ds; double ds_min; double ds_max; double param_scale, param2_scale; size_t max_points;
+  double tol; int max_iter; const double *uz; size_t n_uz; shm_orbit_options orbit; ...;
+} shm_cont_options;
+#define SHM_CONTINUE_HOPF_CURVES ...
+#define SHM_CONTINUE_LP_CURVES ...
+#define SHM_CONTINUE_MAX_BRANCHES ...
+typedef struct {
+  size_t param; double lo, hi; int has_param2; size_t param2; double lo2, hi2; unsigned curves;
+  int cycles; int start_df; shm_cont_options cont; shm_study_control control; ...;
+} shm_continue_options;
+typedef struct {
+  size_t branch; size_t point; shm_branch_kind kind; shm_point_type type; double param, param2;
+  double omega, period; double l1; int stable; double max_mult, max_re; double amp[...]; ...;
+} shm_continue_special;
+typedef struct {
+  size_t param, param2; int has_param2; size_t n_branches; shm_branch *branch;
+  size_t *origin_branch, *origin_point; size_t n_amps; size_t amp_var[...]; double **amp;
+  size_t n_special; shm_continue_special *special; size_t n_failures; char failure[...][400];
+  ...;
+} shm_continue_result;
+shm_continue_options shm_continue_options_default(void);
+shm_status shm_continue_run(const shm_params *ps, const shm_continue_options *o,
+                            shm_continue_result **out, shm_error *err);
+void shm_continue_free(shm_continue_result *r);
+const char *shm_continue_kind_name(shm_branch_kind k);
+
+/* study_batch.h, sample.h */
+#define SHM_BATCH_MAX_SPEEDS ...
+#define SHM_BATCH_MAX_CROSSINGS ...
+#define SHM_TOLERANCE_MAX_PARAMS ...
+typedef struct shm_batch_result shm_batch_result;
+typedef struct {
+  size_t n_gears, n_columns; const size_t *column; const double *value;
+  const char *const *reject; size_t speed_param; double lo, hi; size_t n_scan;
+  int require_stable; double require_lo, require_hi; size_t damping_param;
+  double damping_lo, damping_hi; size_t grid_nodes; size_t n_speeds; double speed[...];
+  shm_cycles_options cycles; int fold; double fold_tol; size_t first; size_t chunk;
+  shm_study_control control; ...;
+} shm_batch_options;
+typedef struct {
+  shm_status status; char message[...]; int computed; size_t n_crossings; double crossing[...];
+  double crossing_omega[...]; int crossing_below[...], crossing_above[...]; double v_crit;
+  double omega_crit; double max_re; double max_re_speed; int unstable; size_t n_intervals;
+  double damping_min, damping_max; int damping_min_critical, damping_max_critical;
+  double damping_min_speed, damping_max_speed; shm_settle_outcome outcome[16][2];
+  shm_status cycle_status[16][2]; double amp[16][2]; double omega[16][2]; int bistable[...];
+  int fold_applies; double fold_speed; char fold_note[...]; ...;
+} shm_batch_gear;
+struct shm_batch_result {
+  size_t n_gears; size_t speed_param, damping_param; double lo, hi; size_t n_scan;
+  int require_stable; double require_lo, require_hi, damping_lo, damping_hi; size_t grid_nodes;
+  size_t n_speeds; double speed[...]; size_t section_state; int has_friction;
+  size_t friction_param; double fold_tol; shm_batch_gear *gear; size_t n_failed; ...;
+};
+shm_batch_options shm_batch_options_default(void);
+shm_status shm_batch_run(const shm_params *ps, const shm_batch_options *o,
+                         shm_batch_result **out, shm_error *err);
+void shm_batch_free(shm_batch_result *r);
+typedef struct {
+  size_t n, n_unstable, n_failed; double z, p, p_lo, p_hi; size_t n_params; size_t param[...];
+  double rho_max_re[...]; double rho_v_crit[...]; size_t order[...]; ...;
+} shm_tolerance_summary;
+shm_status shm_tolerance_summarize(const shm_batch_result *r, const shm_batch_options *o,
+                                   double z, shm_tolerance_summary *s, shm_error *err);
+typedef int... shm_dist_kind;
+typedef struct { size_t param; shm_dist_kind kind; double a, b, c; char spec[...]; ...; } shm_dist;
+shm_status shm_dist_parse(const shm_model *model, const char *spec, const char *what,
+                          shm_dist *d, shm_error *err);
+shm_status shm_sample_draw(const shm_dist *dist, size_t d, size_t n, uint64_t seed, int lhs,
+                           double *value, shm_error *err);
 """
 
 SOURCE = r"""

@@ -38,10 +38,29 @@ def models():
     return out
 
 
+# The plugins loaded, by absolute path: (model, handle). A plugin stays
+# loaded for the life of the process (gears and results may point into it).
+_plugins = {}
+
+
 def find_model(name):
+    """The model of a registry name or of a plugin's file (a path with a '/'
+    or ending in .so)."""
+    if isinstance(name, os.PathLike):
+        name = os.fspath(name)
     if not isinstance(name, str):
-        raise InputError("model %r: expected a model name (shimmy.models())" % (name,),
-                         input="model")
+        raise InputError("model %r: expected a model name (shimmy.models()) or a plugin's "
+                         "file" % (name,), input="model")
+    if lib.shm_model_is_plugin_path(cstr(name)):
+        path = os.path.abspath(name)
+        if path not in _plugins:
+            err = new_error()
+            model, handle = ffi.new("const shm_model **"), ffi.new("void **")
+            st = lib.shm_model_load(cstr(name), model, handle, err)
+            if st != lib.SHM_OK:
+                raise InputError(message(err), input="model", status=st)
+            _plugins[path] = (model[0], handle[0])
+        return _plugins[path][0]
     m = lib.shm_model_find(cstr(name))
     if m == ffi.NULL:
         raise InputError("model '%s': unknown (known: %s)" % (name, ", ".join(models())),
@@ -86,7 +105,10 @@ class Gear:
 
         Gear(model, params=None, **overrides)
 
-    model      the model's name (shimmy.models()), e.g. "somieski".
+    model      the model's name (shimmy.models()), e.g. "somieski", or a
+               plugin's file (a path with a '/' or ending in .so, e.g.
+               "./mygear.so": docs/writing-a-model.md), loaded once and
+               kept for the life of the process.
     params     an INI file (section [parameters], lines NAME = VALUE in
                display units), read after the model's defaults.
     overrides  NAME=VALUE in display units (gear.params[NAME].unit), set
@@ -102,6 +124,7 @@ class Gear:
     def __init__(self, model, params=None, **overrides):
         self._m = find_model(model)
         self.model = pystr(self._m.name)
+        self._source = os.fspath(model)
         self.params_file = None if params is None else os.fspath(params)
         self.overrides = dict(overrides)
         err = new_error()
@@ -148,7 +171,7 @@ class Gear:
 
     def with_(self, **overrides):
         """A new Gear with the same model and file, these overrides added."""
-        return Gear(self.model, self.params_file, **{**self.overrides, **overrides})
+        return Gear(self._source, self.params_file, **{**self.overrides, **overrides})
 
     @property
     def states(self):
@@ -188,7 +211,7 @@ class Gear:
         return self._display(i, self._ps.value[i])
 
     def __repr__(self):
-        args = [repr(self.model)]
+        args = [repr(self._source)]
         if self.params_file:
             args.append("params=%r" % self.params_file)
         args += ["%s=%r" % kv for kv in self.overrides.items()]

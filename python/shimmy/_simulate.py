@@ -7,7 +7,7 @@ import numpy as np
 
 from ._errors import InputError
 from ._gear import state_vector
-from ._lib import cstr, ffi, lib, pystr, raise_error
+from ._lib import Control, cstr, ffi, lib, pystr, raise_error
 from ._result import Result
 
 
@@ -85,7 +85,7 @@ def _positive(name, value, lo, hi):
 
 
 def simulate(gear, t_end=4.0, dt=1e-3, init=None, start="initial", method=None, rtol=None,
-             atol=None):
+             atol=None, progress=None):
     """Simulate the gear in time: shimmy simulate's numbers as numpy arrays.
 
     gear    a shimmy.Gear.
@@ -100,13 +100,20 @@ def simulate(gear, t_end=4.0, dt=1e-3, init=None, start="initial", method=None, 
             model gives Taylor coefficients, else dopri5.
     rtol    relative tolerance, default 1e-8.
     atol    absolute tolerance (SI units of the states), default 1e-10.
+    progress  optional callable(done, total) on the calling thread, at most
+            every 0.05 s, with the samples done and in all; an exception
+            it raises stops the run.
 
     Returns a Simulation: t [s] (n,), states (n, n_states) and outputs
     (n, n_outputs) in SI, state_names, output_names, units, the method and
     the integrator's counters.
 
+    One integration is sequential: there is no threads= (run several
+    simulations in Python threads: the GIL is released while each runs).
+
     Raises InputError (a ValueError) naming a bad argument, ComputationError
-    if the integration fails. The GIL is released while it runs."""
+    if the integration fails, KeyboardInterrupt on Ctrl-C (the run stops
+    within 0.05 s). The GIL is released while it runs."""
     t_end = _positive("t_end", t_end, 1e-12, 1e9)
     dt = _positive("dt", dt, 1e-12, 1e9)
     if t_end / dt > 5e7:
@@ -126,9 +133,12 @@ def simulate(gear, t_end=4.0, dt=1e-3, init=None, start="initial", method=None, 
                          input="start")
     x0 = ffi.new("double[]", state_vector(gear, init, "init", [base[i] for i in range(n)]))
     m, opt = ode_settings(gear, method, rtol, atol)
-    err = ffi.new("shm_error *")
+    ctl = Control(0, progress)
+    control = ffi.new("shm_study_control *")
+    ctl.fill(control)
     out = ffi.new("shm_history **")
-    st = lib.shm_simulate_history(gear._m, gear._ps.value, m, opt, x0, t_end, dt, out, err)
+    st, err = ctl.run(lib.shm_simulate_history_ctl, gear._m, gear._ps.value, m, opt, x0, t_end,
+                      dt, control, out)
     if st != lib.SHM_OK:
         raise_error(err, st)
     h = out[0]

@@ -30,9 +30,10 @@ def same(cell, value):
     """A CSV cell and a Python value are the same number, bit for bit (the
     CSV holds the shortest text that reads back as the double, but for the
     sign of zero, see below); an empty
-    cell stands for NaN or "none"."""
+    cell stands for NaN, "none" or an empty text."""
     if cell == "":
-        return value is None or (isinstance(value, float) and math.isnan(value))
+        return value is None or (isinstance(value, str) and value == "") or \
+            (isinstance(value, float) and math.isnan(value))
     try:
         x = float(cell)
     except ValueError:
