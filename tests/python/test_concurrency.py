@@ -1,11 +1,12 @@
 """The GIL is released around the studies: two studies in two threads are
 inside the C call at once; Ctrl-C (SIGINT) stops a study within 0.5 s with
-KeyboardInterrupt; repeated calls do not leak."""
+KeyboardInterrupt, a long simulation too; repeated calls do not leak."""
 import os
 import signal
 import threading
 import time
 
+import numpy as np
 import pytest
 
 import shimmy
@@ -55,6 +56,31 @@ def test_ctrl_c_stops_a_study_with_keyboard_interrupt():
     assert shimmy.eig(gear).max_re.shape == ()
 
 
+def test_ctrl_c_stops_a_long_simulation():
+    gear = shimmy.Gear("somieski", k=-10)
+    sent, ticks = [], []
+
+    def interrupt():
+        sent.append(time.monotonic())
+        os.kill(os.getpid(), signal.SIGINT)
+
+    timer = threading.Timer(0.3, interrupt)
+    timer.start()
+    t0 = time.monotonic()
+    with pytest.raises(KeyboardInterrupt):   # 1e5 s of simulated time: minutes
+        shimmy.simulate(gear, t_end=1e5, dt=0.1, init={"psi": 0.01},
+                        progress=lambda done, total: ticks.append((done, total)))
+    stopped = time.monotonic()
+    timer.join()
+    assert sent and stopped - t0 > 0.25
+    assert stopped - sent[0] < 0.5, stopped - sent[0]
+    assert ticks and ticks[-1][1] == 1000001 and ticks[-1][0] < ticks[-1][1]
+    # The samples do not depend on the progress calls.
+    a = shimmy.simulate(gear, t_end=0.5, init={"psi": 0.01})
+    b = shimmy.simulate(gear, t_end=0.5, init={"psi": 0.01}, progress=lambda d, t: None)
+    assert np.array_equal(a.states, b.states)
+
+
 def _rss():
     with open("/proc/self/statm") as f:
         return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
@@ -81,3 +107,26 @@ def test_repeated_calls_keep_the_memory_flat():
         calls()
     grown = _rss() - before
     assert grown < 1 << 20, "RSS grew by %d bytes over 10^4 calls" % grown
+
+
+def test_repeated_studies_keep_the_memory_flat():
+    # 10^3 rounds of the boundary, continuation and batch studies (a
+    # millisecond or more each, so fewer rounds): a leak of 1 KiB a call shows.
+    g = shimmy.Gear("somieski", k=-10, V=40)
+
+    def calls():
+        shimmy.boundary(g, x="V=30:40", y="k=-12:-8", scan=3, step=0.1, threads=1)
+        shimmy.continuation(g, param="V=5:30", cycles=False, max_points=10, threads=1)
+        shimmy.batch(g, {"k": [-10, 1e9]}, scan=20, threads=1)
+        try:
+            shimmy.continuation(g, param="V=5:30", ds=100)
+        except shimmy.InputError:
+            pass
+
+    for _ in range(200):
+        calls()
+    before = _rss()
+    for _ in range(1000):
+        calls()
+    grown = _rss() - before
+    assert grown < 1 << 20, "RSS grew by %d bytes over 10^3 rounds" % grown
