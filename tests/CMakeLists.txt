@@ -54,6 +54,13 @@ if(NOT SHIMMY_SANITIZE)
     ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_COMMAND} ${CMAKE_C_COMPILER})
   set_tests_properties(install_test_install PROPERTIES LABELS install)
 endif()
+# The README's `pip install ./python` into a venv, against the build tree
+# and against the installed library (pkg-config).
+if(SHIMMY_PYTHON AND NOT SHIMMY_SANITIZE)
+  add_test(NAME install_test_pip COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_pip.sh
+    ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_COMMAND})
+  set_tests_properties(install_test_pip PROPERTIES LABELS install)
+endif()
 
 # libFuzzer targets: only in a clang build with -DSHIMMY_FUZZ=ON (make fuzz).
 if(SHIMMY_FUZZ)
