@@ -316,22 +316,6 @@ _DOC_OPTIONS = """
 
 def batch(gear, gears, range=None, scan=401, require_stable=None, solve=None, speeds=None,
           t_max=20.0, method=None, rtol=None, atol=None, threads=0, progress=None):
-    """Many gears in one run: shimmy batch --gears.
-
-    gear         the base shimmy.Gear; every gear is it with a row of
-                 overrides.
-    gears        a mapping NAME -> values (display units; NaN keeps the
-                 base value), a dict or a pandas DataFrame: gear i sets
-                 every NAME to values[i]. A gear whose values are out of
-                 range fails alone (status "failed", message).""" + _DOC_OPTIONS + """
-
-    Returns Batch: per gear (arrays of n_gears) the critical speeds
-    (v_crit, crossings; display units), omega_crit [rad/s], max_re [1/s],
-    unstable; the damping needed; the cycles at the speeds shaped (n_gears,
-    n_speeds, 2); the fold speed with dry friction.
-
-    Raises InputError (a ValueError) naming a bad argument, ComputationError,
-    KeyboardInterrupt on Ctrl-C. The GIL is released while it runs."""
     names, idx, values = _gear_table(gear, gears)
     o = _options(gear, range, scan, require_stable, solve, speeds, t_max, method, rtol, atol)
     r, keep = _run(gear, o, idx, values, threads, progress)
@@ -345,27 +329,6 @@ def batch(gear, gears, range=None, scan=401, require_stable=None, solve=None, sp
 def tolerance(gear, dist, n, seed=1, lhs=False, range=None, scan=401, require_stable=None,
               solve=None, speeds=None, t_max=20.0, method=None, rtol=None, atol=None,
               threads=0, progress=None):
-    """A tolerance study: n gears sampled from distributions of their
-    parameters, the probability of shimmy and the parameters' sensitivity:
-    shimmy batch --sample N --dist ... --summary.
-
-    gear         the base shimmy.Gear.
-    dist         one or a list of "NAME=KIND:A:B[:C]" (display units):
-                 normal:MEAN:SD, uniform:LO:HI, lognormal:MU:SIGMA,
-                 triangular:LO:MODE:HI.
-    n            the number of gears sampled (1 ... 1e8).
-    seed         the sampling seed, default 1 (xoshiro256** seeded by
-                 splitmix64: the same numbers on every platform).
-    lhs          True: Latin hypercube sampling instead of plain Monte
-                 Carlo.""" + _DOC_OPTIONS + """
-
-    Returns Tolerance: samples (n, n_params), the Batch of the samples,
-    p_shimmy with its 95 % Wilson interval (p_lo, p_hi), Spearman's rho of
-    each parameter with max Re lambda and with the critical speed, ranking.
-
-    Raises InputError (a ValueError) naming a bad argument, ComputationError
-    (no gear could be computed), KeyboardInterrupt on Ctrl-C. The GIL is
-    released while it runs."""
     specs = [dist] if isinstance(dist, str) else list(dist)
     if not specs:
         raise InputError("tolerance: needs at least one dist 'NAME=KIND:A:B'", input="dist")
@@ -409,3 +372,43 @@ def tolerance(gear, dist, n, seed=1, lhs=False, range=None, scan=401, require_st
         p_hi=s.p_hi, rho_max_re=np.array([s.rho_max_re[j] for j in _count(k)]),
         rho_v_crit=np.array([s.rho_v_crit[j] for j in _count(k)]),
         ranking=tuple(names[s.order[j]] for j in _count(k)))
+
+
+# The docstrings share the options' text (a docstring must be a literal).
+batch.__doc__ = ("""Many gears in one run: shimmy batch --gears.
+
+    gear         the base shimmy.Gear; every gear is it with a row of
+                 overrides.
+    gears        a mapping NAME -> values (display units; NaN keeps the
+                 base value), a dict or a pandas DataFrame: gear i sets
+                 every NAME to values[i]. A gear whose values are out of
+                 range fails alone (status "failed", message).""" + _DOC_OPTIONS + """
+
+    Returns Batch: per gear (arrays of n_gears) the critical speeds
+    (v_crit, crossings; display units), omega_crit [rad/s], max_re [1/s],
+    unstable; the damping needed; the cycles at the speeds shaped (n_gears,
+    n_speeds, 2); the fold speed with dry friction.
+
+    Raises InputError (a ValueError) naming a bad argument, ComputationError,
+    KeyboardInterrupt on Ctrl-C. The GIL is released while it runs.""")
+tolerance.__doc__ = ("""A tolerance study: n gears sampled from distributions of their
+    parameters, the probability of shimmy and the parameters' sensitivity:
+    shimmy batch --sample N --dist ... --summary.
+
+    gear         the base shimmy.Gear.
+    dist         one or a list of "NAME=KIND:A:B[:C]" (display units):
+                 normal:MEAN:SD, uniform:LO:HI, lognormal:MU:SIGMA,
+                 triangular:LO:MODE:HI.
+    n            the number of gears sampled (1 ... 1e8).
+    seed         the sampling seed, default 1 (xoshiro256** seeded by
+                 splitmix64: the same numbers on every platform).
+    lhs          True: Latin hypercube sampling instead of plain Monte
+                 Carlo.""" + _DOC_OPTIONS + """
+
+    Returns Tolerance: samples (n, n_params), the Batch of the samples,
+    p_shimmy with its 95 % Wilson interval (p_lo, p_hi), Spearman's rho of
+    each parameter with max Re lambda and with the critical speed, ranking.
+
+    Raises InputError (a ValueError) naming a bad argument, ComputationError
+    (no gear could be computed), KeyboardInterrupt on Ctrl-C. The GIL is
+    released while it runs.""")

@@ -89,3 +89,18 @@ def test_help_reads_like_the_command_line():
         assert f.__doc__ and len(f.__doc__) > 100
     for f in (shimmy.eig, shimmy.critical, shimmy.limit_cycles):
         assert "threads" in f.__doc__ and ("rad/s" in f.__doc__ or "1/s" in f.__doc__)
+
+
+def test_every_public_function_documents_every_argument_with_units():
+    import inspect
+    import re
+    funcs = [getattr(shimmy, n) for n in shimmy.__all__ if n[0].islower()]
+    assert len(funcs) >= 11
+    for f in funcs:
+        doc = f.__doc__ or ""
+        for name in inspect.signature(f).parameters:
+            assert name in doc, "%s: argument %s undocumented" % (f.__name__, name)
+        if f not in (shimmy.models, shimmy.methods):
+            assert "Returns" in doc and "Raises" in doc, f.__name__
+            assert re.search(r"\[(s|m/s|rad/s|1/s)\]|rad/s", doc), f.__name__ + ": no unit"
+            assert "display units" in doc or f is shimmy.simulate, f.__name__

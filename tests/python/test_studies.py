@@ -167,7 +167,7 @@ def test_tolerance_equals_cli(tmp_path):
 
 def _build_plugin(tmp_path):
     out = tmp_path / "mygear.so"
-    inc = os.environ.get("SHIMMY_INCLUDE", "").split(os.pathsep)
+    inc = os.environ.get("SHIMMY_INCLUDE", os.path.join(ROOT, "include")).split(os.pathsep)
     cmd = ["cc", "-shared", "-fPIC", "-O2", *["-I" + d for d in inc if d],
            os.path.join(ROOT, "examples", "plugin", "somieski.c"), "-o", str(out), "-lm"]
     p = subprocess.run(cmd, capture_output=True, text=True)
