@@ -246,3 +246,19 @@ def test_batch_row_out_of_range_fails_alone():
     bt = shimmy.batch(shimmy.Gear("somieski"), {"delta": [5, 100]})
     assert bt.status.tolist() == ["ok", "failed"] and "delta" in bt.message[1]
     assert math.isnan(bt.v_crit[1]) and not math.isnan(bt.max_re[0])
+
+
+def test_results_flatten_to_equal_columns_for_pandas():
+    gear = shimmy.Gear("somieski", k=-10)
+    results = [shimmy.describing_function(gear, sweep="V=30:60:3", compare_sim=True, sim_time=2),
+               shimmy.boundary(gear, x="V=10:40", y="k=-20:0", scan=11),
+               shimmy.continuation(gear, param="V=5:40", max_points=30),
+               shimmy.batch(gear, {"k": [-10, -20]}, speeds=[30]),
+               shimmy.tolerance(gear, "k=normal:-10:2", n=5)]
+    for res in results:
+        cols = res.columns()
+        lengths = {len(v) for v in cols.values()}
+        assert len(lengths) == 1 and lengths.pop() > 0, type(res).__name__
+    pd = pytest.importorskip("pandas")
+    for res in results:
+        assert isinstance(res.to_pandas(), pd.DataFrame)
