@@ -21,9 +21,17 @@ typedef struct {
   int cancelled;   /* the callback asked to stop (the run stops) */
 } recorder;
 
+/* A coarse clock where there is one (a few ns a call, resolution ~4 ms:
+ * plenty for PROGRESS_INTERVAL; it is read at every sample). */
+#ifdef CLOCK_MONOTONIC_COARSE
+#define PROGRESS_CLOCK CLOCK_MONOTONIC_COARSE
+#else
+#define PROGRESS_CLOCK CLOCK_MONOTONIC
+#endif
+
 static double now(void) {
   struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
+  clock_gettime(PROGRESS_CLOCK, &ts);
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
