@@ -198,7 +198,14 @@ def _gear_table(gear, gears):
                          % (gears,), input="gears")
     names, cols = [], []
     for name, values in gears.items():
-        v = np.atleast_1d(np.asarray(values, dtype=float))
+        try:
+            v = np.atleast_1d(np.asarray(values, dtype=float))
+        except (TypeError, ValueError):
+            raise InputError("gears: column %s: expected numbers (display units; NaN keeps the "
+                             "base value)" % (name,), input="gears") from None
+        if v.ndim != 1:
+            raise InputError("gears: column %s: expected one value per gear" % (name,),
+                             input="gears")
         names.append(name)
         cols.append(v)
     if not names:

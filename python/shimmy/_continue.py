@@ -260,7 +260,10 @@ def continuation(gear, param=None, param2=None, curves=None, cycles=True, start_
     k.param2_scale = lib.shm_param_to_si(gear._m, o.param2, pscale2) if two else 0.0
     keep = None
     if uz is not None:
-        values = np.atleast_1d(np.asarray(uz, dtype=float))
+        try:
+            values = np.atleast_1d(np.asarray(uz, dtype=float)).ravel()
+        except (TypeError, ValueError):
+            values = np.zeros(0)
         if values.size == 0 or values.size > 256 or not np.all(np.isfinite(values)):
             raise InputError("uz %r: expected 1 ... 256 finite values (%s)"
                              % (uz, gear.params[gear.params_name(ip)].unit), input="uz")

@@ -189,7 +189,7 @@ def describing_function(gear, sweep=None, family=None, approx="exact", poly_orde
         o.sim_start = [small, large]
         m, opt = ode_settings(gear, method, rtol, atol)
         o.method, o.ode = m, opt[0]
-    elif (sim_time, settle_tol, tuple(sim_starts), method, rtol, atol) != \
+    elif (sim_time, settle_tol, sim_starts, method, rtol, atol) != \
             (20.0, 1e-7, (0.01, 1.0), None, None, None):
         raise InputError("describing_function: the simulation options need compare_sim=True",
                          input="compare_sim")
