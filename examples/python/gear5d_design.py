@@ -49,6 +49,8 @@ def study(out_dir="gear5d-design", coarse=False):
     need = shimmy.critical(gear, solve=DAMPING, require_stable=SPEEDS)
     ans["damping_needed"] = need.intervals[0, 0]
     ans["damping_needed_at_speed"] = need.critical_value[0, 0]
+    # more damping than this destabilises the gear at low speed
+    ans["damping_most"] = need.intervals[0, 1]
     fig, ax = plt.subplots(figsize=(6, 4))
     ax.plot(kc.sweep_value, kc.value, ".", ms=3, label="critical damping $k_{\\psi,crit}(V)$")
     ax.axhline(ans["damping_needed"], color="C3", lw=1,
@@ -121,8 +123,9 @@ if __name__ == "__main__":
     a = study(args[0] if args else "gear5d-design", coarse="--coarse" in sys.argv[1:])
     print("critical speeds [m/s]:", ", ".join("%.3f (%s)" % vc for vc in
                                              zip(a["critical_speeds"], a["critical_changes"])))
-    print("damping needed up to 100 m/s: k_psi >= %.2f N m s/rad (set by V = %.2f m/s)"
-          % (a["damping_needed"], a["damping_needed_at_speed"]))
+    print("damping needed up to 100 m/s: %.2f <= k_psi <= %.2f N m s/rad (the lower end set "
+          "by V = %.2f m/s)" % (a["damping_needed"], a["damping_most"],
+                                a["damping_needed_at_speed"]))
     print("largest shimmy amplitude on the map: %.2f deg" % np.degrees(np.nanmax(a["map_amplitude"])))
     print("Hopf points [m/s]:", ", ".join("%.3f (l1 %.3g)" % h for h in
                                          zip(a["hopf_speeds"], a["hopf_l1"])))

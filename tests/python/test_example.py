@@ -46,6 +46,7 @@ def test_critical_speeds_and_damping_needed_equal_cli(answers):
     d = dict(zip(header, rows[0]))
     assert_same(["k_psi", "critical_V"], [d["k_psi"], d["critical_V"]],
                 [a["damping_needed"], a["damping_needed_at_speed"]])
+    assert_same(["k_psi"], [rows[1][header.index("k_psi")]], [a["damping_most"]])
 
 
 def test_hopf_points_are_the_critical_speeds(answers):
