@@ -205,6 +205,13 @@ struct shm_model_ext {
    * the model at its defaults (its nominal gear); NULL: none (the validation
    * then compares the methods only). */
   const shm_paper_claims *paper;
+
+  /* The motion each state belongs to, by which the eigenvalue study names
+   * the modes (study_eig.h): n_states short labels in the states' order,
+   * e.g. "torsion" for the torsion angle and for its rate; states with the
+   * same label are one motion, their participations added. NULL: each
+   * state is a motion of its own, named by the state's name. */
+  const char *const *state_motion;
 };
 
 /* The model's closed form in the plane of parameters (x, y) (indices), or

@@ -36,6 +36,10 @@
  *   control   threads and progress (shimmy/study.h); the points are
  *             independent, so the numbers do not depend on the thread count.
  *             Progress counts points.
+ *   modes     0 (default): the eigenvalues only; 1: also the modes (below):
+ *             mode shapes, participation factors and the tracking of each
+ *             mode across the sweep. At most SHM_EIG_MODES_MAX_ENTRIES
+ *             values n_points * n_states^2 then.
  *
  * Result (all arrays owned by the result; shm_eig_sweep_free frees them):
  *   n_sweeps, sweep[]   copies of the options' sweeps (values owned).
@@ -47,6 +51,41 @@
  *   max_re[k]           re of the first eigenvalue (the largest), 1/s.
  *   stable[k]           1 if max_re < 0, else 0.
  *   n_unstable[k]       the number of eigenvalues with re > 0.
+ *   zeta, freq          [n_points * n_states], as re and im: the damping
+ *                       ratio zeta = -re / |lambda| (1 for a decaying real
+ *                       root, negative for a growing one, NAN for lambda =
+ *                       0) and the frequency f = im / (2 pi) in Hz (of a
+ *                       complex pair the second member's is negative).
+ * With o->modes (else these are NULL and has_modes is 0):
+ *   part, shape_re, shape_im  [(k * n_states + i) * n_states + s]: of
+ *                       eigenvalue i at point k, the participation factor
+ *                       of state s and the mode shape (the right
+ *                       eigenvector, its component in the state of largest
+ *                       participation 1), as shm_eigen_modes (linear.h).
+ *                       The eigenvalues then come from the same LAPACK call
+ *                       and may differ from those without modes in the
+ *                       last bits.
+ *   track[k*n_states+j] the eigenvalue index i at point k of tracked mode
+ *                       j. The modes are numbered at the first point in the
+ *                       eigenvalues' order (track is the identity there)
+ *                       and followed from point to point by the continuity
+ *                       of their shapes: each mode goes to the eigenvalue
+ *                       whose shape has the largest modal assurance
+ *                       criterion with its shape at the point before,
+ *                         MAC(a, b) = |a^H b|^2 / ((a^H a)(b^H b))
+ *                       (Allemang & Brown 1982), the largest of all pairs
+ *                       first (greedy), a mode with Im > 0 never to one
+ *                       with Im < 0 nor back; the point before is k - 1
+ *                       along the first sweep, and the first point of the
+ *                       line before at the start of a line of a plane.
+ *                       So a mode keeps its identity where two modes cross
+ *                       in real part or frequency, where the eigenvalues'
+ *                       order swaps them.
+ *   mac[k*n_states+j]   that MAC, in [0, 1] (1: the same shape; NAN at the
+ *                       first point). A low value (below ~0.8) is a step
+ *                       too coarse to follow the modes.
+ * Modes are named (shm_eig_mode_name) by the motions their states belong
+ * to (shm_model_ext.state_motion, else the states' names).
  *   status[k]           SHM_OK, or why point k failed (its equilibrium or
  *                       Jacobian could not be computed, LAPACK failed); then
  *                       message[k] says so (else NULL), re/im/max_re are NAN,
@@ -78,11 +117,13 @@ extern "C" {
 
 #define SHM_EIG_MAX_SWEEPS 2
 #define SHM_EIG_SWEEP_MAX_POINTS 4000000
+#define SHM_EIG_MODES_MAX_ENTRIES 10000000
 
 typedef struct {
   size_t n_sweeps;                     /* 0, 1 or 2; default 0 */
   shm_sweep sweep[SHM_EIG_MAX_SWEEPS]; /* the first n_sweeps are used */
   shm_study_control control;
+  int modes; /* 1: mode shapes, participations, tracking; default 0 */
 } shm_eig_sweep_options;
 
 typedef struct {
@@ -97,6 +138,13 @@ typedef struct {
   shm_status *status; /* [n_points] */
   char **message;     /* [n_points], NULL where status is SHM_OK */
   size_t n_failed;
+  double *zeta;       /* [n_points * n_states] damping ratio, 1 */
+  double *freq;       /* [n_points * n_states] Hz */
+  int has_modes;
+  double *part;       /* [n_points * n_states * n_states] or NULL */
+  double *shape_re, *shape_im; /* the same */
+  size_t *track;      /* [n_points * n_states] or NULL */
+  double *mac;        /* [n_points * n_states] or NULL */
 } shm_eig_sweep_result;
 
 /* No sweep (the single point), default control. */
@@ -108,13 +156,33 @@ shm_status shm_eig_sweep_run(const shm_params *ps, const shm_eig_sweep_options *
 
 void shm_eig_sweep_free(shm_eig_sweep_result *r); /* NULL-safe */
 
+/* The name of a mode from its participation factors part[n_states] (a row
+ * of shm_eig_sweep_result.part) into buf[len]: the motions of m
+ * (shm_model_ext.state_motion; a state without one is named by its own
+ * name) in descending order of their summed participation, those with at
+ * least half the largest, at most three, joined by " + " (e.g. "torsion",
+ * "torsion + tyre lag"). Returns the index of a state of the leading motion
+ * (the first state with its label). */
+size_t shm_eig_mode_name(const shm_model *m, const double *part, char *buf, size_t len);
+
 /* The CSV of `shimmy eig` (path NULL or "-": standard output; written
  * atomically, shimmy/csv.h): provenance, one "sweep:" comment per sweep, the
  * columns [swept parameters in display units] re_1, im_1, ..., re_n, im_n,
- * max_re, stable, n_unstable, a row per point in grid order. A failed point
- * is a comment "point K failed: MESSAGE" instead of a row. */
+ * max_re, stable, n_unstable, zeta_1, f_1, ..., zeta_n, f_n (damping
+ * ratio, Hz), a row per point in grid order. A failed point is a comment
+ * "point K failed: MESSAGE" instead of a row. */
 shm_status shm_eig_sweep_write_csv(const shm_eig_sweep_result *r, const shm_params *ps,
                                    const char *path, shm_error *err);
+
+/* The CSV of `shimmy eig --modes` (r from a run with o->modes): a row per
+ * point and tracked mode whose eigenvalue has Im >= 0 (of a complex pair
+ * the member of positive frequency), points in grid order, modes in their
+ * numbering: [swept parameters] mode (its number), name, re, im (1/s),
+ * zeta, f (Hz), mac (empty at the first point), p_STATE for every state
+ * (participation factors), and with shapes also STATE_re, STATE_im for
+ * every state (the mode shape). A failed point is a comment as above. */
+shm_status shm_eig_modes_write_csv(const shm_eig_sweep_result *r, const shm_params *ps,
+                                   int shapes, const char *path, shm_error *err);
 
 #ifdef __cplusplus
 }

@@ -160,6 +160,80 @@ int plot_eig(const char *path, const shm_model *m, size_t n_sweeps, const shm_sw
   return plot_eig_map(path, m, sweeps, n_states, re);
 }
 
+int plot_eig_modes(const char *path, const shm_model *m, const shm_eig_sweep_result *r) {
+  if (r->n_sweeps != 1)
+    return cli_error(CLI_USAGE, "--plot: eig --modes draws V-g and V-f of one --sweep (given "
+                                "%zu)", r->n_sweeps);
+  const shm_sweep *sw = &r->sweep[0];
+  const size_t n = sw->n, ns = r->n_states;
+  shm_plot *fig = open_fig(path, 2, 1);
+  if (!fig)
+    return CLI_USAGE;
+  double *x = malloc(n * sizeof *x), *g = malloc(n * sizeof *g), *f = malloc(n * sizeof *f);
+  if (!x || !g || !f) {
+    free(x);
+    free(g);
+    free(f);
+    shm_plot_destroy(fig);
+    return cli_error(CLI_FAIL, "--plot: out of memory");
+  }
+  sweep_display(m, sw, x);
+  char xl[96];
+  plot_param_label(m, sw->param, xl, sizeof xl);
+  shm_plot_axes ag = SHM_PLOT_AXES_AUTO, af = SHM_PLOT_AXES_AUTO;
+  ag.title = "V-g: damping of the oscillatory modes (g > 0: unstable)";
+  ag.xlabel = xl;
+  ag.ylabel = "g = -2#gz [1]";
+  af.title = "V-f: frequency of the oscillatory modes";
+  af.xlabel = xl;
+  af.ylabel = "f [Hz]";
+  af.legend = SHM_PLOT_LEGEND_NONE;
+  shm_plot_panel(fig, &ag);
+  shm_plot_hline(fig, 0.0, NULL, NULL);
+  /* A series per panel: the g curves go to the first, then the f curves. */
+  size_t n_drawn = 0;
+  for (int panel = 0; panel < 2; panel++) {
+    if (panel == 1)
+      shm_plot_panel(fig, &af);
+    size_t colour = 0;
+    for (size_t j = 0; j < ns; j++) {
+      char label[200] = "";
+      int oscillates = 0;
+      for (size_t k = 0; k < n; k++) {
+        const size_t e = k * ns + r->track[k * ns + j];
+        const int osc = r->status[k] == SHM_OK && r->im[e] > 0;
+        g[k] = osc ? -2.0 * r->zeta[e] : NAN;
+        f[k] = osc ? r->freq[e] : NAN;
+        if (osc && !oscillates) {
+          char name[160];
+          shm_eig_mode_name(m, r->part + e * ns, name, sizeof name);
+          snprintf(label, sizeof label, "mode %zu: %s", j + 1, name);
+        }
+        oscillates |= osc;
+      }
+      if (!oscillates)
+        continue;
+      shm_plot_style st = SHM_PLOT_STYLE_AUTO;
+      st.colour = (int)colour;
+      st.dash = (shm_plot_dash)(colour % 4);
+      st.marker = n <= 40 ? SHM_PLOT_MARKER_CIRCLE : SHM_PLOT_MARKER_NONE;
+      st.marker_size = 0.5;
+      colour++;
+      shm_plot_line(fig, n, x, panel ? f : g, &st, panel ? NULL : label);
+      n_drawn += panel == 0;
+    }
+  }
+  free(x);
+  free(g);
+  free(f);
+  if (n_drawn == 0) {
+    shm_plot_destroy(fig);
+    return cli_error(CLI_FAIL, "--plot: no mode oscillates (Im > 0) anywhere in the sweep: "
+                               "no V-g or V-f to draw");
+  }
+  return plot_done(fig);
+}
+
 int plot_simulation(const char *path, const shm_model *m, size_t n, const double *rows) {
   const size_t ns = m->n_states, w = 1 + ns + m->n_outputs;
   const long ia = shm_model_role(m, SHM_ROLE_SLIP_ANGLE);

@@ -14,6 +14,12 @@
 int plot_eig(const char *path, const shm_model *m, size_t n_sweeps, const shm_sweep *sweeps,
              size_t n_states, const double *re, const double *im);
 
+/* eig --modes, one sweep: V-g and V-f, the damping g = -2 zeta (the
+ * aeroelastic convention: g > 0 is unstable) and the frequency f [Hz] of
+ * every tracked mode against the swept parameter where it oscillates
+ * (Im > 0), a curve per mode labelled with its name. */
+int plot_eig_modes(const char *path, const shm_model *m, const shm_eig_sweep_result *r);
+
 /* simulate: time history of every state (and alpha if the model has it) and
  * the phase portrait of the first state against the second. rows are
  * [n * (1 + n_states + n_outputs)]: t, states, outputs. */

@@ -68,26 +68,45 @@ shm_status shm_eigenvalues(size_t n, const double *A, double *re, double *im, sh
   return SHM_OK;
 }
 
+/* The Jacobian at the model's equilibrium into J[n*n], in the reference mode
+ * 0 (model.h): for dry friction the Jacobian without the Coulomb term, which
+ * has no derivative there. */
+static shm_status equilibrium_jacobian(const shm_model *model, const double *p, double *J,
+                                       shm_error *err) {
+  double *x = malloc(model->n_states * sizeof *x);
+  if (!x)
+    return shm_error_set(err, SHM_ENOMEM, "eigenvalues: out of memory");
+  shm_status st;
+  if (shm_model_equilibrium(model, p, x) != 0)
+    st = shm_error_set(err, SHM_ENOCONV, "model '%s': no equilibrium found", model->name);
+  else
+    st = shm_jacobian(model, p, 0.0, x, 0u, J, err);
+  free(x);
+  return st;
+}
+
 shm_status shm_linear_eig(const shm_model *model, const double *p, double *re, double *im,
                           shm_error *err) {
   const size_t n = model->n_states;
-  double *x = malloc(n * sizeof *x), *J = malloc(n * n * sizeof *J);
-  shm_status st = SHM_OK;
-  if (!x || !J) {
-    st = shm_error_set(err, SHM_ENOMEM, "eigenvalues: out of memory");
-    goto done;
-  }
-  if (shm_model_equilibrium(model, p, x) != 0) {
-    st = shm_error_set(err, SHM_ENOCONV, "model '%s': no equilibrium found", model->name);
-    goto done;
-  }
-  /* In the reference mode 0 (model.h): for dry friction the Jacobian
-   * without the Coulomb term, which has no derivative there. */
-  st = shm_jacobian(model, p, 0.0, x, 0u, J, err);
+  double *J = malloc(n * n * sizeof *J);
+  if (!J)
+    return shm_error_set(err, SHM_ENOMEM, "eigenvalues: out of memory");
+  shm_status st = equilibrium_jacobian(model, p, J, err);
   if (st == SHM_OK)
     st = shm_eigenvalues(n, J, re, im, err);
-done:
-  free(x);
+  free(J);
+  return st;
+}
+
+shm_status shm_linear_modes(const shm_model *model, const double *p, double *re, double *im,
+                            double *part, double *vec_re, double *vec_im, shm_error *err) {
+  const size_t n = model->n_states;
+  double *J = malloc(n * n * sizeof *J);
+  if (!J)
+    return shm_error_set(err, SHM_ENOMEM, "modes: out of memory");
+  shm_status st = equilibrium_jacobian(model, p, J, err);
+  if (st == SHM_OK)
+    st = shm_eigen_modes(n, J, re, im, part, vec_re, vec_im, err);
   free(J);
   return st;
 }

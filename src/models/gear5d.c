@@ -31,6 +31,7 @@
 #include <math.h>
 
 #include "shimmy/df.h"
+#include "shimmy/model_ext.h"
 
 #define DEG (M_PI / 180.0)
 
@@ -295,6 +296,12 @@ static const shm_role_binding g5_roles[] = {
     {SHM_ROLE_SIDE_FORCE, "Fy", 1},
 };
 
+/* The motions of the states, for the names of the modes. */
+static const char *const g5_motion[SHM_G5_NSTATES] = {"torsion", "torsion", "lateral bending",
+                                                      "lateral bending", "tyre lag"};
+
+static const struct shm_model_ext g5_ext = {.state_motion = g5_motion};
+
 const shm_model shm_model_gear5d = {
     .name = "gear5d",
     .description = "Thota, Krauskopf & Lowenberg 2009 nose gear: torsion and lateral "
@@ -320,4 +327,5 @@ const shm_model shm_model_gear5d = {
     .rhs_quasi = g5_rhs_quasi,
     .n_roles = sizeof g5_roles / sizeof g5_roles[0],
     .roles = g5_roles,
+    .ext = &g5_ext,
 };

@@ -143,9 +143,13 @@ static const shm_closed_boundary_plane somieski_planes[] = {
      "closed form: A2 e^2 + A1 e + A0 = 0 and e = (cMa Fz + c)/(cFa Fz)", 3, ev_points},
 };
 
+/* The motions of psi, psi_dot and y1, for the names of the modes. */
+static const char *const somieski_motion[] = {"torsion", "torsion", "tyre lag"};
+
 const struct shm_model_ext shm_somieski_ext = {
     .n_closed_boundaries = sizeof somieski_planes / sizeof somieski_planes[0],
     .closed_boundaries = somieski_planes,
     .df_block_diagram_html = shm_somieski_df_diagram_html,
     .paper = &shm_somieski_paper,
+    .state_motion = somieski_motion,
 };

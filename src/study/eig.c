@@ -1,11 +1,15 @@
 /* eig.c: the eigenvalue study (shimmy/study_eig.h): the eigenvalues of the
- * Jacobian at the equilibrium (shm_linear_eig) at every point of a grid of
- * up to two parameter sweeps, the points in parallel. */
+ * Jacobian at the equilibrium (shm_linear_eig, or with the modes
+ * shm_linear_modes) at every point of a grid of up to two parameter sweeps,
+ * the points in parallel; their damping ratios zeta = -Re lambda / |lambda|
+ * and frequencies f = Im lambda / (2 pi); then the modes tracked across the
+ * grid (eig_track.c). */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "eig_track.h"
 #include "progress.h"
 #include "si_value.h"
 #include "shimmy/linear.h"
@@ -34,6 +38,13 @@ void shm_eig_sweep_free(shm_eig_sweep_result *r) {
   free(r->stable);
   free(r->n_unstable);
   free(r->status);
+  free(r->zeta);
+  free(r->freq);
+  free(r->part);
+  free(r->shape_re);
+  free(r->shape_im);
+  free(r->track);
+  free(r->mac);
   free(r);
 }
 
@@ -73,6 +84,10 @@ static shm_status check_options(const shm_model *m, const shm_eig_sweep_options 
     return shm_error_set(err, SHM_ERANGE, "eig: %zu points is too many (at most %d)", n,
                          SHM_EIG_SWEEP_MAX_POINTS);
   }
+  if (o->modes && n > SHM_EIG_MODES_MAX_ENTRIES / (m->n_states * m->n_states))
+    return shm_error_set(err, SHM_ERANGE, "eig: modes at %zu points of %zu states is too many "
+                                          "(at most %d values points x states^2)",
+                         n, m->n_states, SHM_EIG_MODES_MAX_ENTRIES);
   *n_points = n;
   return SHM_OK;
 }
@@ -108,8 +123,19 @@ static shm_eig_sweep_result *result_alloc(const shm_eig_sweep_options *o, size_t
   r->n_unstable = malloc(np * sizeof *r->n_unstable);
   r->status = malloc(np * sizeof *r->status);
   r->message = calloc(np, sizeof *r->message);
+  r->zeta = malloc(np * ns * sizeof *r->zeta);
+  r->freq = malloc(np * ns * sizeof *r->freq);
+  if (o->modes) {
+    r->has_modes = 1;
+    r->part = malloc(np * ns * ns * sizeof *r->part);
+    r->shape_re = malloc(np * ns * ns * sizeof *r->shape_re);
+    r->shape_im = malloc(np * ns * ns * sizeof *r->shape_im);
+    r->track = malloc(np * ns * sizeof *r->track);
+    r->mac = malloc(np * ns * sizeof *r->mac);
+    ok = ok && r->part && r->shape_re && r->shape_im && r->track && r->mac;
+  }
   if (!ok || !r->value || !r->re || !r->im || !r->max_re || !r->stable || !r->n_unstable ||
-      !r->status || !r->message) {
+      !r->status || !r->message || !r->zeta || !r->freq) {
     shm_eig_sweep_free(r);
     return NULL;
   }
@@ -127,10 +153,18 @@ static void eig_point(const shm_params *ps, shm_eig_sweep_result *r, size_t k) {
   shm_params_eval(ps, nsw, idx, si, p);
   double *re = r->re + k * ns, *im = r->im + k * ns;
   shm_error e;
-  r->status[k] = shm_linear_eig(ps->model, p, re, im, &e);
+  if (r->has_modes)
+    r->status[k] = shm_linear_modes(ps->model, p, re, im, r->part + k * ns * ns,
+                                    r->shape_re + k * ns * ns, r->shape_im + k * ns * ns, &e);
+  else
+    r->status[k] = shm_linear_eig(ps->model, p, re, im, &e);
   if (r->status[k] != SHM_OK) {
     for (size_t i = 0; i < ns; i++)
-      re[i] = im[i] = NAN;
+      re[i] = im[i] = r->zeta[k * ns + i] = r->freq[k * ns + i] = NAN;
+    if (r->has_modes)
+      for (size_t i = 0; i < ns * ns; i++)
+        r->part[k * ns * ns + i] = r->shape_re[k * ns * ns + i] =
+            r->shape_im[k * ns * ns + i] = NAN;
     r->max_re[k] = NAN;
     r->stable[k] = r->n_unstable[k] = 0;
     const size_t len = strlen(e.msg) + 1;
@@ -140,8 +174,12 @@ static void eig_point(const shm_params *ps, shm_eig_sweep_result *r, size_t k) {
     return;
   }
   int unstable = 0;
-  for (size_t i = 0; i < ns; i++)
+  for (size_t i = 0; i < ns; i++) {
     unstable += re[i] > 0.0;
+    const double mag = hypot(re[i], im[i]);
+    r->zeta[k * ns + i] = mag > 0.0 ? -re[i] / mag : NAN;
+    r->freq[k * ns + i] = im[i] / (2.0 * M_PI);
+  }
   r->max_re[k] = re[0];
   r->stable[k] = re[0] < 0.0;
   r->n_unstable[k] = unstable;
@@ -177,6 +215,8 @@ shm_status shm_eig_sweep_run(const shm_params *ps, const shm_eig_sweep_options *
   }
   for (size_t k = 0; k < np; k++)
     r->n_failed += r->status[k] != SHM_OK;
+  if (r->has_modes)
+    shm_eig_track_modes(r);
   *out = r;
   return SHM_OK;
 }

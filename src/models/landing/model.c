@@ -68,11 +68,34 @@ static const shm_role_binding lnd_roles[] = {
 
 /* The report's landing run (Somieski 1997, Fig. 17): yaw, the left tyre's
  * lateral deflection, the stroke and the tyre loads; the paper's case. */
+/* The motions of the states, for the names of the modes. */
+static const char *const lnd_motion[SHM_LND_NSTATES] = {
+    [SHM_LND_PSI] = "torsion",
+    [SHM_LND_PSI_DOT] = "torsion",
+    [SHM_LND_PHI] = "lateral bending",
+    [SHM_LND_PHI_DOT] = "lateral bending",
+    [SHM_LND_GAM] = "axle roll",
+    [SHM_LND_GAM_DOT] = "axle roll",
+    [SHM_LND_THETA] = "fore-aft bending",
+    [SHM_LND_THETA_DOT] = "fore-aft bending",
+    [SHM_LND_ZB] = "heave",
+    [SHM_LND_VB] = "heave",
+    [SHM_LND_S] = "stroke",
+    [SHM_LND_S_DOT] = "stroke",
+    [SHM_LND_Y1_L] = "left tyre lag",
+    [SHM_LND_Y1_R] = "right tyre lag",
+    [SHM_LND_U1_L] = "left tyre longitudinal",
+    [SHM_LND_U1_R] = "right tyre longitudinal",
+    [SHM_LND_OMEGA_L] = "left wheel spin",
+    [SHM_LND_OMEGA_R] = "right wheel spin",
+};
+
 static const struct shm_model_ext lnd_ext = {
     .scenario_plot_vars = "psi,y1_L,s,Fz_L,Fz_R",
     .scenario_vars_text = "yaw \u03c8, the left tyre's lateral deflection y1_L, the stroke s and "
                           "the tyre loads",
     .scenario_paper_case = "k=-10 kappa=0 psi0=0.15",
+    .state_motion = lnd_motion,
 };
 
 const shm_model shm_model_landing = {
