@@ -28,6 +28,33 @@ expect_status 0 "eig plane 2 threads" -- "$SHIMMY" eig --sweep V=5:85:33 --sweep
 cmp -s "$TMP/p1.csv" "$TMP/p2.csv" && ok || bad "thread count changed the output"
 [ -s "$TMP/p.png" ] && ok || bad "plane figure"
 
+# Modes (gear5d): tracked across V, named, zeta and f; V-g and V-f drawn.
+expect_status 0 "eig modes" -- "$SHIMMY" eig --model gear5d --sweep V=1:100:100 --modes --out "$TMP/m.csv" --plot "$TMP/vg.svg"
+[ -s "$TMP/vg.svg" ] && ok || bad "V-g figure"
+/usr/bin/python3 - "$TMP/m.csv" <<'PY' && ok || bad "gear5d modes: names, g > 0 where re > 0, one name per mode"
+import math, sys
+rows = [l.rstrip("\n").split(",") for l in open(sys.argv[1]) if not l.startswith("#")]
+h = rows[0]; rows = rows[1:]
+c = {n: h.index(n) for n in ("V", "mode", "name", "re", "im", "zeta", "f", "mac")}
+assert len(rows) == 300, len(rows)  # two pairs and a real root at 100 speeds
+names = {}
+for r in rows:
+    re, im, zeta, f = (float(r[c[n]]) for n in ("re", "im", "zeta", "f"))
+    assert abs(zeta + re / math.hypot(re, im)) < 1e-12 and abs(f - im / (2 * math.pi)) < 1e-12
+    assert (-2 * zeta > 0) == (re > 0)
+    names.setdefault(r[c["mode"]], set()).add(r[c["name"]])
+    if r[c["V"]] != "1": assert float(r[c["mac"]]) > 0.8
+assert names == {"1": {"lateral bending"}, "3": {"torsion"}, "5": {"tyre lag"}}, names
+PY
+expect_status 0 "eig shapes" -- "$SHIMMY" eig --model landing --set k=-10 --set kappa=0 --shapes --out "$TMP/l.csv"
+expect_contains "$TMP/l.csv" "p_psi,p_psi_dot,p_phi" "landing participation columns named by state"
+expect_contains "$TMP/l.csv" "omega_R_re,omega_R_im" "landing shape columns named by state"
+expect_status 0 "eig modes 1 thread" -- "$SHIMMY" eig --sweep V=5:85:17 --sweep e=-0.5:0.5:5 --modes --threads 1 --out "$TMP/mp1.csv"
+expect_status 0 "eig modes 2 threads" -- "$SHIMMY" eig --sweep V=5:85:17 --sweep e=-0.5:0.5:5 --modes --threads 2 --out "$TMP/mp2.csv"
+cmp -s "$TMP/mp1.csv" "$TMP/mp2.csv" && ok || bad "thread count changed the modes"
+expect_error "V-g and V-f of one --sweep" "modes plot of a plane" -- "$SHIMMY" eig --sweep V=5:85:3 --sweep e=0,0.1 --modes --out "$TMP/mx.csv" --plot "$TMP/mx.svg"
+expect_no_file "$TMP/mx.csv" "modes plot of a plane"
+
 # Bad input.
 expect_error "V must be > 0" "sweep out of range" -- "$SHIMMY" eig --sweep V=0:85:10 --out "$TMP/x.csv"
 expect_no_file "$TMP/x.csv" "sweep out of range"
