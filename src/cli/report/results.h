@@ -79,6 +79,10 @@ rep_crow *rep_cont_rows(const shm_continue_result *c, size_t *n);
 shm_eig_sweep_result *rep_eig(rep_ctx *r, const char *stem, const char *what, size_t n_sets,
                               const char *const *sets, size_t n_sweeps,
                               const char *const *sweeps, int plot);
+/* The same with the modes (`eig --modes`): the modes' CSV and, of one sweep,
+ * the V-g and V-f figure (plot_eig_modes). */
+shm_eig_sweep_result *rep_eig_modes(rep_ctx *r, const char *stem, const char *what,
+                                    size_t n_sweeps, const char *const *sweeps);
 /* Crossings of `range` ("NAME=MIN:MAX"), or with `require` the values of
  * `solve` that keep the gear stable over `require` (a result without
  * intervals is an answer, not a failure). */

@@ -1,7 +1,7 @@
 /* sec_linear.c: the linear sections of the report: eigenvalues against
- * speed and over the (V, e) plane (Fig. 3), the critical speeds, the damping
- * needed up to the highest speed, and the stability boundaries with their
- * families (Figs. 4-6). */
+ * speed and over the (V, e) plane (Fig. 3), the modes' V-g and V-f, the
+ * critical speeds, the damping needed up to the highest speed, and the
+ * stability boundaries with their families (Figs. 4-6). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -109,6 +109,29 @@ static void damping_needed(rep_ctx *r) {
   rep_data(r, "damping_needed", NULL);
 }
 
+/* V-g and V-f: the modes over the same speeds, tracked and named. */
+static void modes_vg(rep_ctx *r, const char *const *sweep) {
+  shm_eig_sweep_result *e =
+      rep_eig_modes(r, "modes_vs_V", "modes against V: damping and frequency", 1, sweep);
+  if (!e) {
+    rep_failed(r, "modes_vs_V");
+    return;
+  }
+  fputs("<p>The same eigenvalues as modes, as flutter engineers read them: each mode followed "
+        "across the speeds by the continuity of its shape (the modal assurance criterion "
+        "between neighbouring speeds), not by the order of the real parts, and named by the "
+        "motions that carry it (participation factors). Damping in the aeroelastic "
+        "convention g = −2ζ (ζ = −Re λ / |λ|, the damping ratio): "
+        "a mode is unstable where its g is above zero.</p>\n",
+        r->body);
+  rep_figure(r, "modes_vs_V",
+             "Fig. 3c. V-g and V-f: damping g = −2ζ and frequency f = Im λ / 2π "
+             "of every oscillatory mode against V, each mode named by its dominant motions (the CSV: a "
+             "row per speed and mode with its eigenvalue, ζ, f in Hz, the MAC to the speed "
+             "before and the participation factors).");
+  shm_eig_sweep_free(e);
+}
+
 void sec_linear(rep_ctx *r) {
   rep_section(r, "linear", "2. Linear stability: eigenvalues against speed (Fig. 3)");
   FILE *f = r->body;
@@ -145,6 +168,7 @@ void sec_linear(rep_ctx *r) {
   } else {
     rep_failed(r, "eig_vs_V");
   }
+  modes_vg(r, s1);
 
   /* Critical speeds. */
   snprintf(range, sizeof range, "%s=%s:%s", sec_pname(r, r->iV), lo, hi);

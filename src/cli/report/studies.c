@@ -35,14 +35,17 @@ static void plot_failed(shm_error *err, const char *stem) {
                 stem);
 }
 
-shm_eig_sweep_result *rep_eig(rep_ctx *r, const char *stem, const char *what, size_t n_sets,
-                              const char *const *sets, size_t n_sweeps,
-                              const char *const *sweeps, int plot) {
+/* rep_eig, with the modes (`eig --modes`) or without. */
+static shm_eig_sweep_result *eig_run(rep_ctx *r, const char *stem, const char *what,
+                                     size_t n_sets, const char *const *sets, size_t n_sweeps,
+                                     const char *const *sweeps, int plot, int modes) {
   rep_cmdline cmd;
   rep_cmd_start(r, &cmd, "eig");
   cmd_sets(&cmd, n_sets, sets);
   for (size_t s = 0; s < n_sweeps; s++)
     rep_cmd_opt(&cmd, "--sweep", sweeps[s]);
+  if (modes)
+    rep_cmd_opt(&cmd, "--modes", NULL);
   rep_cmd_finish(&cmd, stem, plot);
   const double t0 = rep_now();
   shm_error err;
@@ -51,6 +54,7 @@ shm_eig_sweep_result *rep_eig(rep_ctx *r, const char *stem, const char *what, si
   const shm_params *ps = gear(r, n_sets, sets, &own, &err);
   shm_eig_sweep_options o = shm_eig_sweep_options_default();
   o.control.threads = r->common->threads;
+  o.modes = modes;
   shm_eig_sweep_result *res = NULL;
   int ok = ps != NULL;
   for (size_t s = 0; ok && s < n_sweeps; s++) {
@@ -65,14 +69,18 @@ shm_eig_sweep_result *rep_eig(rep_ctx *r, const char *stem, const char *what, si
       ok = 0;
     }
   char path[1400];
-  if (ok && plot &&
-      plot_eig(rep_path(r, stem, "svg", path, sizeof path), r->m, res->n_sweeps, res->sweep,
-               res->n_states, res->re, res->im) != CLI_OK) {
-    plot_failed(&err, stem);
-    ok = 0;
+  if (ok && plot) {
+    const char *svg = rep_path(r, stem, "svg", path, sizeof path);
+    if ((modes ? plot_eig_modes(svg, r->m, res)
+               : plot_eig(svg, r->m, res->n_sweeps, res->sweep, res->n_states, res->re,
+                          res->im)) != CLI_OK) {
+      plot_failed(&err, stem);
+      ok = 0;
+    }
   }
-  ok = ok && shm_eig_sweep_write_csv(res, ps, rep_path(r, stem, "csv", path, sizeof path),
-                                     &err) == SHM_OK;
+  const char *csv = rep_path(r, stem, "csv", path, sizeof path);
+  ok = ok && (modes ? shm_eig_modes_write_csv(res, ps, 0, csv, &err)
+                    : shm_eig_sweep_write_csv(res, ps, csv, &err)) == SHM_OK;
   for (size_t s = 0; s < o.n_sweeps; s++)
     shm_sweep_free(&o.sweep[s]);
   shm_params_destroy(own);
@@ -82,6 +90,17 @@ shm_eig_sweep_result *rep_eig(rep_ctx *r, const char *stem, const char *what, si
     return NULL;
   }
   return res;
+}
+
+shm_eig_sweep_result *rep_eig(rep_ctx *r, const char *stem, const char *what, size_t n_sets,
+                              const char *const *sets, size_t n_sweeps,
+                              const char *const *sweeps, int plot) {
+  return eig_run(r, stem, what, n_sets, sets, n_sweeps, sweeps, plot, 0);
+}
+
+shm_eig_sweep_result *rep_eig_modes(rep_ctx *r, const char *stem, const char *what,
+                                    size_t n_sweeps, const char *const *sweeps) {
+  return eig_run(r, stem, what, 0, NULL, n_sweeps, sweeps, 1, 1);
 }
 
 /* An axis "NAME=MIN:MAX" as `shimmy critical` reads it (the study's error
