@@ -269,15 +269,17 @@ int cli_load_params(const cli_common *common, shm_params **out) {
   return CLI_OK;
 }
 
-int cli_check_plot_path(const char *path) {
+int cli_check_figure_path(const char *option, const char *path) {
   if (!path)
     return CLI_OK;
   const char *dot = strrchr(path, '.');
   if (!dot || (strcmp(dot, ".svg") && strcmp(dot, ".png") && strcmp(dot, ".pdf")))
-    return cli_error(CLI_USAGE, "--plot %s: expected a file name ending in .svg, .png or .pdf",
-                     path);
+    return cli_error(CLI_USAGE, "%s %s: expected a file name ending in .svg, .png or .pdf",
+                     option, path);
   return cli_check_out_path(path);
 }
+
+int cli_check_plot_path(const char *path) { return cli_check_figure_path("--plot", path); }
 
 int cli_check_out_path(const char *path) {
   if (!path || strcmp(path, "-") == 0)

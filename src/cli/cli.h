@@ -90,6 +90,9 @@ int cli_load_params(const cli_common *common, shm_params **ps);
 
 /* Check --plot's extension before any work (".svg", ".png", ".pdf"). */
 int cli_check_plot_path(const char *path);
+/* The same for another figure option (e.g. "--plot-floquet"), named in the
+ * message. */
+int cli_check_figure_path(const char *option, const char *path);
 
 /* Check that --out's folder exists and is writable before any work (or, for
  * an existing non-regular file such as /dev/null, the file itself); an

@@ -182,6 +182,19 @@ static int run_continue(const cli_common *common, const cli_args *args) {
   shm_continue_options o = shm_continue_options_default();
   double uz[MAX_UZ];
   rc = parse_options(common, args, ps, &o, uz);
+  const char *floquet = cli_get(args, "plot-floquet");
+  if (rc == CLI_OK && floquet) {
+    if (o.has_param2 || !o.cycles)
+      rc = cli_error(CLI_USAGE, "continue: --plot-floquet draws the cycle branches of a "
+                                "one-parameter run: drop %s",
+                     o.has_param2 ? "--param2" : "--no-cycles");
+    else if ((common->plot && strcmp(common->plot, floquet) == 0) ||
+             (common->out && strcmp(common->out, floquet) == 0))
+      rc = cli_error(CLI_USAGE, "continue: --plot-floquet %s is also the --%s file", floquet,
+                     common->out && strcmp(common->out, floquet) == 0 ? "out" : "plot");
+    else
+      rc = cli_check_figure_path("--plot-floquet", floquet);
+  }
   shm_continue_result *r = NULL;
   shm_error err;
   if (rc == CLI_OK && shm_continue_run(ps, &o, &r, &err) != SHM_OK) {
@@ -196,6 +209,8 @@ static int run_continue(const cli_common *common, const cli_args *args) {
     warn(ps, r);
   if (rc == CLI_OK && common->plot)
     rc = plot_continue(common->plot, ps, r);
+  if (rc == CLI_OK && floquet)
+    rc = plot_continue_floquet(floquet, ps, r);
   if (rc == CLI_OK && shm_continue_write_csv(r, ps, &o, common->out, &err) != SHM_OK)
     rc = cli_report(&err);
   shm_continue_free(r);
@@ -222,6 +237,10 @@ static const cli_option continue_options[] = {
     {"max-iter", 1, "N", "Newton iterations per corrector (default 8)", 0},
     {"uz", 1, "V1,V2,...", "also compute the branches exactly at these parameter values (UZ)", 0},
     {"no-cycles", 0, NULL, "equilibria only (one-parameter runs)", 0},
+    {"plot-floquet", 1, "FILE",
+     "also draw the Floquet multipliers of the cycle branches against the parameter (the "
+     "largest non-trivial |mu| of each cycle, |mu| = 1 the stability limit; .svg, .png or "
+     ".pdf; one-parameter runs with cycles; default: not drawn)", 0},
     {"start-df", 0, NULL,
      "start the cycle branches from the describing-function predictions at the current "
      "parameter values (shot, then continued both ways) instead of the Hopf points: cycles "

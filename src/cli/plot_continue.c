@@ -99,3 +99,82 @@ int plot_continue(const char *path, const shm_params *ps, const shm_continue_res
   shm_plot_destroy(pl);
   return st == SHM_OK ? CLI_OK : cli_report(&err);
 }
+
+int plot_continue_floquet(const char *path, const shm_params *ps, const shm_continue_result *r) {
+  const shm_model *m = ps->model;
+  const size_t ip = r->param;
+  size_t n_cycles = 0;
+  for (size_t b = 0; b < r->n_branches; b++)
+    n_cycles += r->branch[b].kind == SHM_BRANCH_CYCLES && r->branch[b].n > 0;
+  if (r->has_param2 || n_cycles == 0)
+    return cli_error(CLI_FAIL, "--plot-floquet: %s", r->has_param2
+                                   ? "the Floquet multipliers need a one-parameter run"
+                                   : "no branch of cycles to draw (none was continued)");
+  shm_error err;
+  shm_plot *pl = shm_plot_create(path, 1, 1, &err);
+  if (!pl)
+    return cli_report(&err);
+  char xl[128], title[160];
+  snprintf(xl, sizeof xl, "%s [%s]", m->params[ip].name, m->params[ip].unit);
+  snprintf(title, sizeof title, "Floquet multipliers of the cycle branches, model %s", m->name);
+  shm_plot_axes ax = SHM_PLOT_AXES_AUTO;
+  ax.title = title;
+  ax.xlabel = xl;
+  ax.ylabel = "largest non-trivial |#gm| [1]";
+  shm_plot_panel(pl, &ax);
+  shm_plot_style limit = SHM_PLOT_STYLE_AUTO;
+  limit.colour = SHM_PLOT_BLACK;
+  limit.width = 1.0;
+  shm_plot_hline(pl, 1.0, &limit, "|#gm| = 1: stability limit");
+  int colour = 0;
+  for (size_t b = 0; b < r->n_branches; b++) {
+    const shm_branch *br = &r->branch[b];
+    if (br->kind != SHM_BRANCH_CYCLES || br->n == 0)
+      continue;
+    double *x = malloc(br->n * sizeof *x), *y = malloc(br->n * sizeof *y);
+    if (!x || !y) {
+      free(x);
+      free(y);
+      shm_plot_destroy(pl);
+      return cli_error(CLI_FAIL, "continue: out of memory for the figure");
+    }
+    for (size_t k = 0; k < br->n; k++) {
+      x[k] = shm_param_to_display(m, ip, br->pt[k].param);
+      y[k] = br->pt[k].max_mult;
+    }
+    char label[64];
+    snprintf(label, sizeof label, "branch %zu", b + 1);
+    shm_plot_style st = SHM_PLOT_STYLE_AUTO;
+    st.colour = colour;
+    st.marker = br->n == 1 ? SHM_PLOT_MARKER_CIRCLE : SHM_PLOT_MARKER_NONE;
+    /* Runs of equal stability, sharing their end points, as in the diagram. */
+    int labelled = 0;
+    for (size_t a = 0; a + 1 < br->n || (a == 0 && br->n == 1);) {
+      size_t e = a + (br->n > 1);
+      const int s = br->pt[e].stable;
+      while (e + 1 < br->n && br->pt[e + 1].stable == s)
+        e++;
+      st.dash = s ? SHM_PLOT_SOLID : SHM_PLOT_DASHED;
+      shm_plot_line(pl, e - a + 1, x + a, y + a, &st, labelled++ ? NULL : label);
+      if (e == a)
+        break;
+      a = e;
+    }
+    for (size_t k = 0; k < br->n; k++) {
+      const shm_point_type t = br->pt[k].type;
+      if (t == SHM_PT_REGULAR || t == SHM_PT_UZ)
+        continue;
+      shm_plot_style mk = SHM_PLOT_STYLE_AUTO;
+      mk.colour = SHM_PLOT_BLACK;
+      mk.marker = SHM_PLOT_MARKER_CIRCLE;
+      shm_plot_points(pl, 1, x + k, y + k, &mk, NULL);
+      shm_plot_text(pl, x[k], y[k], shm_point_type_label(t));
+    }
+    colour++;
+    free(x);
+    free(y);
+  }
+  const shm_status st = shm_plot_finish(pl, &err);
+  shm_plot_destroy(pl);
+  return st == SHM_OK ? CLI_OK : cli_report(&err);
+}

@@ -141,4 +141,13 @@ grep -q "no Hopf or LP curve could be computed" "$TMP/stderr" && ok || bad "lp n
 expect_no_file "$TMP/q.csv" "lp only, none"
 expect_error "needs --param2" "curves without param2" -- "$SHIMMY" continue --param V=5:150 --curves lp
 expect_error "is not hopf or lp" "bad curves" -- "$SHIMMY" continue --param V=5:150 --param2 k=-60:0 --set k=-10 --curves fold
+
+# Floquet multipliers against the speed, beside the diagram.
+expect_status 0 "floquet figure" -- "$SHIMMY" continue --param V=5:150 --out "$TMP/fl.csv" --plot-floquet "$TMP/fl.svg"
+[ -s "$TMP/fl.svg" ] && ok || bad "floquet figure missing"
+expect_error "drop --no-cycles" "floquet without cycles" -- "$SHIMMY" continue --param V=5:150 --no-cycles --out "$TMP/fx.csv" --plot-floquet "$TMP/fx.svg"
+expect_no_file "$TMP/fx.csv" "floquet without cycles"
+expect_error "drop --param2" "floquet of curves" -- "$SHIMMY" continue --param V=5:150 --param2 k=-60:0 --set k=-10 --plot-floquet "$TMP/fx.svg"
+expect_error "--plot-floquet $TMP/fx.gif: expected a file name" "floquet extension" -- "$SHIMMY" continue --param V=5:150 --plot-floquet "$TMP/fx.gif"
+expect_error "is also the --out file" "floquet onto the CSV" -- "$SHIMMY" continue --param V=5:150 --out "$TMP/same.svg" --plot-floquet "$TMP/same.svg"
 finish
