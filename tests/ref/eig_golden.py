@@ -3,7 +3,8 @@
 independently of shimmy: the characteristic polynomial of docs/model.md eq. 13
 from Table 1, its roots by Durand-Kerner iteration in complex arithmetic
 (pure Python), sorted as shimmy sorts (descending real part, positive
-imaginary part first). Writes the CSV of
+imaginary part first), with each root's damping ratio -Re/|z| and frequency
+Im/(2 pi) in Hz. Writes the CSV of
     shimmy eig --set k=-10 --sweep V=5:85:17
 to standard output (numbers to 17 digits)."""
 import cmath
@@ -35,7 +36,7 @@ def roots(V):
     return sorted(z, key=lambda w: (-w.real, -w.imag))
 
 
-print("V,re_1,im_1,re_2,im_2,re_3,im_3,max_re,stable,n_unstable")
+print("V,re_1,im_1,re_2,im_2,re_3,im_3,max_re,stable,n_unstable,zeta_1,f_1,zeta_2,f_2,zeta_3,f_3")
 for i in range(17):
     V = 5 + i * 5.0
     r = roots(V)
@@ -43,4 +44,6 @@ for i in range(17):
     for w in r:
         fields += [repr(w.real), repr(w.imag)]
     fields += [repr(r[0].real), "1" if r[0].real < 0 else "0", str(sum(w.real > 0 for w in r))]
+    for w in r:
+        fields += [repr(-w.real / abs(w)), repr(w.imag / (2 * cmath.pi))]
     print(",".join(fields))
