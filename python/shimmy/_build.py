@@ -98,7 +98,8 @@ typedef struct { size_t n_sweeps; shm_sweep sweep[...]; shm_study_control contro
   shm_eig_sweep_options;
 typedef struct {
   size_t n_sweeps; size_t n_points, n_states; double *value; double *re, *im; double *max_re;
-  int *stable; int *n_unstable; shm_status *status; char **message; size_t n_failed; ...;
+  int *stable; int *n_unstable; shm_status *status; char **message; size_t n_failed;
+  double *zeta; double *freq; ...;
 } shm_eig_sweep_result;
 shm_eig_sweep_options shm_eig_sweep_options_default(void);
 shm_status shm_eig_sweep_run(const shm_params *ps, const shm_eig_sweep_options *o,

@@ -16,14 +16,18 @@ class Eig(Result):
     (n1,) for one, () for a single point. axes: [(name, values)] of the swept
     parameters in display units. re, im [1/s]: shape + (n_states,), sorted
     by descending real part (of a pair, positive im first). max_re [1/s],
-    stable (bool), n_unstable (int): shape. status (int, 0 = ok) and message
-    (str or None) per point: a failed point (strict=False) has NaN values."""
+    stable (bool), n_unstable (int): shape. zeta (damping ratio -re/|lambda|,
+    NaN for lambda = 0) and f (frequency im/(2 pi) [Hz]) of each eigenvalue:
+    shape + (n_states,). status (int, 0 = ok) and message (str or None) per
+    point: a failed point (strict=False) has NaN values."""
     axes: list
     re: np.ndarray
     im: np.ndarray
     max_re: np.ndarray
     stable: np.ndarray
     n_unstable: np.ndarray
+    zeta: np.ndarray
+    f: np.ndarray
     status: np.ndarray
     message: np.ndarray
 
@@ -46,6 +50,9 @@ class Eig(Result):
             cols["im_%d" % (i + 1)] = self.im[..., i].ravel()
         for name in ("max_re", "stable", "n_unstable"):
             cols[name] = getattr(self, name).ravel()
+        for i in range(self.re.shape[-1]):
+            cols["zeta_%d" % (i + 1)] = self.zeta[..., i].ravel()
+            cols["f_%d" % (i + 1)] = self.f[..., i].ravel()
         return cols
 
 
@@ -64,8 +71,9 @@ def eig(gear, sweep=None, threads=0, strict=True, progress=None):
     progress  optional callable(done, total) on the calling thread after
               points; an exception it raises cancels the study.
 
-    Returns Eig: axes, re and im [1/s] shaped (n1[, n2], n_states), max_re
-    [1/s], stable, n_unstable, status and message shaped (n1[, n2]).
+    Returns Eig: axes, re and im [1/s], zeta and f [Hz] shaped (n1[, n2],
+    n_states), max_re [1/s], stable, n_unstable, status and message shaped
+    (n1[, n2]).
 
     Raises InputError (a ValueError) naming a bad sweep, ComputationError,
     KeyboardInterrupt on Ctrl-C (the study stops within a point). The GIL is
@@ -98,6 +106,8 @@ def eig(gear, sweep=None, threads=0, strict=True, progress=None):
                 max_re=grid(c_array(r.max_re, n, np.float64), shape),
                 stable=grid(c_array(r.stable, n, np.intc).astype(bool), shape),
                 n_unstable=grid(c_array(r.n_unstable, n, np.intc), shape),
+                zeta=grid(c_array(r.zeta, n * ns, np.float64).reshape(n, ns), shape),
+                f=grid(c_array(r.freq, n * ns, np.float64).reshape(n, ns), shape),
                 status=grid(status, shape), message=grid(message, shape))
         finally:
             lib.shm_eig_sweep_free(r)

@@ -11,6 +11,22 @@ static int is_curve(shm_branch_kind k) {
   return k == SHM_BRANCH_HOPF_CURVE || k == SHM_BRANCH_LP_CURVE;
 }
 
+/* The branch's special points (HB, LP, PD, ...) at (x, y), marked and
+ * labelled. */
+static void mark_special_points(shm_plot *pl, const shm_branch *br, const double *x,
+                                const double *y) {
+  for (size_t k = 0; k < br->n; k++) {
+    const shm_point_type t = br->pt[k].type;
+    if (t == SHM_PT_REGULAR || t == SHM_PT_UZ)
+      continue;
+    shm_plot_style st = SHM_PLOT_STYLE_AUTO;
+    st.colour = SHM_PLOT_BLACK;
+    st.marker = SHM_PLOT_MARKER_CIRCLE;
+    shm_plot_points(pl, 1, x + k, y + k, &st, NULL);
+    shm_plot_text(pl, x[k], y[k], shm_point_type_label(t));
+  }
+}
+
 /* Bifurcation diagram: amplitude against the parameter (stable solid,
  * unstable dashed, special points labelled), or the Hopf curve. */
 int plot_continue(const char *path, const shm_params *ps, const shm_continue_result *r) {
@@ -82,16 +98,7 @@ int plot_continue(const char *path, const shm_params *ps, const shm_continue_res
       shm_plot_line(pl, e - a + 1, x + a, y + a, &st, label);
       a = e;
     }
-    for (size_t k = 0; k < br->n; k++) {
-      const shm_point_type t = br->pt[k].type;
-      if (t == SHM_PT_REGULAR || t == SHM_PT_UZ)
-        continue;
-      shm_plot_style st = SHM_PLOT_STYLE_AUTO;
-      st.colour = SHM_PLOT_BLACK;
-      st.marker = SHM_PLOT_MARKER_CIRCLE;
-      shm_plot_points(pl, 1, x + k, y + k, &st, NULL);
-      shm_plot_text(pl, x[k], y[k], shm_point_type_label(t));
-    }
+    mark_special_points(pl, br, x, y);
     free(x);
     free(y);
   }
@@ -160,16 +167,7 @@ int plot_continue_floquet(const char *path, const shm_params *ps, const shm_cont
         break;
       a = e;
     }
-    for (size_t k = 0; k < br->n; k++) {
-      const shm_point_type t = br->pt[k].type;
-      if (t == SHM_PT_REGULAR || t == SHM_PT_UZ)
-        continue;
-      shm_plot_style mk = SHM_PLOT_STYLE_AUTO;
-      mk.colour = SHM_PLOT_BLACK;
-      mk.marker = SHM_PLOT_MARKER_CIRCLE;
-      shm_plot_points(pl, 1, x + k, y + k, &mk, NULL);
-      shm_plot_text(pl, x[k], y[k], shm_point_type_label(t));
-    }
+    mark_special_points(pl, br, x, y);
     colour++;
     free(x);
     free(y);

@@ -34,6 +34,9 @@ def test_eig_two_sweeps_equal_cli_shaped_n1_n2():
     ev = shimmy.eig(gear, sweep=["V=10:80:8", "k=-20:-5:4"], threads=2)
     assert ev.re.shape == (8, 4, 3) and ev.max_re.shape == (8, 4)
     assert [n for n, _ in ev.axes] == ["V", "k"]
+    lam = ev.eigenvalues  # zeta and f by hand
+    assert np.allclose(ev.zeta, -lam.real / np.abs(lam), rtol=1e-14, atol=0)
+    assert np.allclose(ev.f, lam.imag / (2 * np.pi), rtol=1e-14, atol=0)
     header, rows = run_cli("eig", "--set", "k=-10", "--sweep", "V=10:80:8", "--sweep",
                            "k=-20:-5:4")
     assert len(rows) == 32
@@ -43,6 +46,8 @@ def test_eig_two_sweeps_equal_cli_shaped_n1_n2():
         for j in range(3):
             vals += [ev.re[i1, i2, j], ev.im[i1, i2, j]]
         vals += [ev.max_re[i1, i2], int(ev.stable[i1, i2]), ev.n_unstable[i1, i2]]
+        for j in range(3):
+            vals += [ev.zeta[i1, i2, j], ev.f[i1, i2, j]]
         assert_same(header, row, vals)
 
 
