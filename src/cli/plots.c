@@ -184,9 +184,10 @@ int plot_eig_modes(const char *path, const shm_model *m, const shm_eig_sweep_res
   ag.title = "V-g: damping of the oscillatory modes (g > 0: unstable)";
   ag.xlabel = xl;
   ag.ylabel = "g = -2#gz [1]";
-  af.title = "V-f: frequency of the oscillatory modes";
+  af.title = "V-f: frequency of the oscillatory modes (lines as above)";
   af.xlabel = xl;
   af.ylabel = "f [Hz]";
+  af.legend = SHM_PLOT_LEGEND_NONE; /* one legend, so that it covers one panel's curves */
   shm_plot_panel(fig, &ag);
   shm_plot_hline(fig, 0.0, NULL, NULL);
   /* A series per panel: the g curves go to the first, then the f curves. */
@@ -218,7 +219,7 @@ int plot_eig_modes(const char *path, const shm_model *m, const shm_eig_sweep_res
       st.marker = n <= 40 ? SHM_PLOT_MARKER_CIRCLE : SHM_PLOT_MARKER_NONE;
       st.marker_size = 0.5;
       colour++;
-      shm_plot_line(fig, n, x, panel ? f : g, &st, label);
+      shm_plot_line(fig, n, x, panel ? f : g, &st, panel ? NULL : label);
       n_drawn += panel == 0;
     }
   }

@@ -28,8 +28,8 @@ for s in srcs:  # the CSV behind every figure
     assert s.endswith(".svg") and f'href="{stem}.csv"' in html, s
     assert os.path.getsize(os.path.join(d, s)) > 1000, s
 assert "<script" not in html and "http" not in html.replace("http-equiv", "")
-for fig in ("eig_vs_V", "eig_V_e", "boundary_V_e_c", "boundary_V_k_sigma", "boundary_V_k_Fz",
-            "sim_damped", "sim_small", "sim_large", "limit_cycles_sim", "df_exact", "df_poly",
+for fig in ("eig_vs_V", "modes_vs_V", "eig_V_e", "boundary_V_e_c", "boundary_V_k_sigma",
+            "boundary_V_k_Fz", "sim_damped", "sim_small", "sim_large", "limit_cycles_sim", "df_exact", "df_poly",
             "continuation", "hopf_curve"):
     assert fig + ".svg" in srcs, fig
 rows = list(csv.DictReader(l for l in open(os.path.join(d, "validation.csv")) if not l.startswith("#")))
