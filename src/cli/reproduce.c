@@ -253,6 +253,8 @@ static void opt_ode(cli_cmdline *c, const shm_model *m, const char *no_series,
 void cli_reproduce_eig(cli_cmdline *c, const shm_model *m, const shm_eig_sweep_options *o) {
   for (size_t s = 0; s < o->n_sweeps; s++)
     opt_sweep(c, "--sweep", m, &o->sweep[s]);
+  if (o->modes)
+    cli_cmd_word(c, "--modes");
 }
 
 void cli_reproduce_critical(cli_cmdline *c, const shm_model *m, const shm_critical_options *o) {

@@ -1,7 +1,7 @@
 /* sec_linear.c: the linear sections of the report: eigenvalues against
- * speed and over the (V, e) plane (Fig. 3), the critical speeds, the damping
- * needed up to the highest speed, and the stability boundaries with their
- * families (Figs. 4-6). */
+ * speed and over the (V, e) plane (Fig. 3), the modes' V-g and V-f, the
+ * critical speeds, the damping needed up to the highest speed, and the
+ * stability boundaries with their families (Figs. 4-6). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -108,6 +108,32 @@ static void damping_needed(rep_ctx *r) {
   rep_data(r, "damping_needed", NULL);
 }
 
+/* V-g and V-f: the modes over the same speeds, tracked and named. */
+static void modes_vg(rep_ctx *r, const shm_eig_sweep_options *speeds) {
+  shm_eig_sweep_options o = *speeds;
+  o.modes = 1;
+  const rep_job job = {.stem = "modes_vs_V", .what = "modes against V: damping and frequency",
+                       .plot = 1};
+  shm_eig_sweep_result *e = rep_eig(r, &job, &o);
+  if (!e) {
+    rep_failed(r, "modes_vs_V");
+    return;
+  }
+  fputs("<p>The same eigenvalues as modes, as flutter engineers read them: each mode followed "
+        "across the speeds by the continuity of its shape (the modal assurance criterion "
+        "between neighbouring speeds), not by the order of the real parts, and named by the "
+        "motions that carry it (participation factors). Damping in the aeroelastic "
+        "convention g = −2ζ (ζ = −Re λ / |λ|, the damping ratio): "
+        "a mode is unstable where its g is above zero.</p>\n",
+        r->body);
+  rep_figure(r, "modes_vs_V",
+             "Fig. 3c. V-g and V-f: damping g = −2ζ and frequency f = Im λ / 2π "
+             "of every oscillatory mode against V, each mode named by its dominant motions (the CSV: a "
+             "row per speed and mode with its eigenvalue, ζ, f in Hz, the MAC to the speed "
+             "before and the participation factors).");
+  shm_eig_sweep_free(e);
+}
+
 void sec_linear(rep_ctx *r) {
   rep_section(r, "linear", "2. Linear stability: eigenvalues against speed (Fig. 3)");
   FILE *f = r->body;
@@ -124,10 +150,8 @@ void sec_linear(rep_ctx *r) {
   shm_eig_sweep_options eo = cli_eig_defaults(r->common->threads);
   const rep_job eig_job = {.stem = "eig_vs_V", .what = "eigenvalues against V", .plot = 1};
   eo.n_sweeps = 1;
-  shm_eig_sweep_result *e = sec_speed_sweep(r, eig_job.stem, 0.5, 401, &eo.sweep[0])
-                                ? rep_eig(r, &eig_job, &eo)
-                                : NULL;
-  shm_sweep_free(&eo.sweep[0]);
+  const int have_speeds = sec_speed_sweep(r, eig_job.stem, 0.5, 401, &eo.sweep[0]);
+  shm_eig_sweep_result *e = have_speeds ? rep_eig(r, &eig_job, &eo) : NULL;
   r->res->eig_V = e;
   r->unstable_somewhere = 0;
   if (e) {
@@ -144,6 +168,11 @@ void sec_linear(rep_ctx *r) {
   } else {
     rep_failed(r, "eig_vs_V");
   }
+  if (have_speeds)
+    modes_vg(r, &eo);
+  else
+    rep_failed(r, "modes_vs_V");
+  shm_sweep_free(&eo.sweep[0]);
 
   /* Critical speeds. */
   shm_critical_options co = cli_critical_defaults(SHM_CRITICAL_CROSSINGS, r->common->threads);

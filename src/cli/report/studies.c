@@ -105,14 +105,17 @@ static shm_status eig_check(const void *res, shm_error *err) {
       return point_failed(err, "eig", k, e->status[k], e->message[k]);
   return SHM_OK;
 }
+/* With the modes (o->modes): the modes' CSV and, of one sweep, V-g and V-f. */
 static int eig_plot(const char *path, const shm_params *ps, const void *o, const void *res) {
-  (void)o;
   const shm_eig_sweep_result *e = res;
+  if (((const shm_eig_sweep_options *)o)->modes)
+    return plot_eig_modes(path, ps->model, e);
   return plot_eig(path, ps->model, e->n_sweeps, e->sweep, e->n_states, e->re, e->im);
 }
 static shm_status eig_write(const void *res, const shm_params *ps, const void *o,
                             const char *path, shm_error *err) {
-  (void)o;
+  if (((const shm_eig_sweep_options *)o)->modes)
+    return shm_eig_modes_write_csv(res, ps, 0, path, err);
   return shm_eig_sweep_write_csv(res, ps, path, err);
 }
 static void eig_release(void *res) { shm_eig_sweep_free(res); }
