@@ -69,7 +69,8 @@ typedef struct shm_flow shm_flow;
 /* A workspace for `model` (n_states <= SHM_ORBIT_MAX_STATES) integrated with
  * `method` (NULL: default) and `opt` (NULL: defaults; the same tolerances
  * apply to the variational components); the caller owns it
- * (shm_flow_destroy). NULL with the reason in err: SHM_EINVAL for a model the
+ * (shm_flow_destroy). "taylor" (for a model with Taylor coefficients)
+ * integrates the states alone: a run that asks for M or xmu then fails. NULL with the reason in err: SHM_EINVAL for a model the
  * flow does not support (no rhs, 0 or too many states or outputs), SHM_ENOMEM. */
 shm_flow *shm_flow_create(const shm_model *model, const shm_ode_method *method,
                           const shm_ode_options *opt, shm_error *err);

@@ -8,7 +8,9 @@
  * and z (see orbit.h). Extrema of states and outputs over the run are
  * located as user events on the rates (f_i for states; a central difference
  * along f for outputs). Workspaces (one integrator per configuration) are
- * made on first use and kept; nothing is allocated per run after that. */
+ * made on first use and kept; nothing is allocated per run after that. The
+ * states alone may be integrated by the taylor method, on the model's own
+ * series; the variational equations need a method without series. */
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
@@ -92,6 +94,14 @@ static int flow_rhs(double t, const double *u, double *du, void *user) {
     dz[i] = s;
   }
   return 0;
+}
+
+/* The model's Taylor series, for the states alone (the variational equations
+ * have none). */
+static int flow_taylor(double t, const double *u, size_t order, double *c, double *gc,
+                       void *user) {
+  flow_ctx *fc = user;
+  return fc->model->taylor(t, u, fc->p, fc->mode, order, c, gc, fc->model->user);
 }
 
 static void flow_switching(double t, const double *u, double *g, void *user) {
@@ -255,6 +265,10 @@ static shm_ode *get_ode(shm_flow *fl, int cfg, int events, shm_error *err) {
   sys.switching = m->switching ? flow_switching : NULL;
   sys.on_switch = flow_on_switch;
   sys.user = &fl->c;
+  if (cfg == CFG_X && m->taylor) {
+    sys.taylor = flow_taylor;
+    sys.taylor_switching = m->taylor_switching && m->switching;
+  }
   shm_ode *ode = shm_ode_create(fl->method, &sys, &fl->opt, err);
   if (ode && events &&
       shm_ode_set_events(ode, m->n_states + m->n_outputs, flow_events, NULL, &fl->c) != SHM_OK) {

@@ -20,6 +20,7 @@
 
 #include "shimmy/linear.h"
 #include "shimmy/orbit.h"
+#include "study/cycles_step.h"
 #include "study/progress.h"
 
 const char *shm_cycles_start_name(shm_cycles_starts start) {
@@ -55,13 +56,15 @@ typedef struct {
   shm_orbit_options shoot;
 } job;
 
-/* One point's outcome from each start, as shm_settle and polish leave it. */
+/* One point's outcome from each start, as shm_settle and polish leave it,
+ * and its refined cycle for the next point of a chain. */
 typedef struct {
   shm_settle_result r[2];
   shm_status st[2];
   shm_error err[2];
   int refined[2];
   double max_mult[2];
+  cycles_known known[2];
 } point;
 
 static int differ(const shm_settle_result *a, const shm_settle_result *b) {
@@ -74,10 +77,11 @@ static int differ(const shm_settle_result *a, const shm_settle_result *b) {
 
 /* Refine a settled (or nearly settled) cycle by shooting from its section
  * point; on success the result takes the orbit's period, amplitudes and
- * state. */
-static void polish(const shm_model *m, const double *p, const job *jb, shm_settle_result *r,
-                   int *refined, double *max_mult) {
+ * state, and *known the orbit (at chain value s). */
+static void polish(const shm_model *m, const double *p, double s, const job *jb,
+                   shm_settle_result *r, int *refined, double *max_mult, cycles_known *known) {
   *refined = 0;
+  known->ok = 0;
   if (r->outcome == SHM_SETTLE_DECAYED || r->period <= 0)
     return;
   shm_orbit orb;
@@ -94,6 +98,13 @@ static void polish(const shm_model *m, const double *p, const job *jb, shm_settl
   memcpy(r->x_final, orb.x0, m->n_states * sizeof *r->x_final);
   *refined = 1;
   *max_mult = orb.floquet.max_abs;
+  known->ok = 1;
+  known->s = s;
+  memcpy(known->x0, orb.x0, m->n_states * sizeof *known->x0);
+  known->T = orb.T;
+  memcpy(known->M, orb.M, m->n_states * m->n_states * sizeof *known->M);
+  for (size_t i = 0; i < m->n_states; i++)
+    known->half_range[i] = shm_orbit_amplitude(&orb, i);
 }
 
 static void point_params(const job *jb, size_t k, double *p) {
@@ -103,12 +114,15 @@ static void point_params(const job *jb, size_t k, double *p) {
   shm_params_eval(jb->ps, jb->o->n_sweeps, idx, si, p);
 }
 
-/* Settle point k from each requested start; warm: from prev's final states. */
+/* Settle point k from each requested start; warm: from prev's final states
+ * (prev2, the point before prev, or NULL, for the continuation step's
+ * predictor). */
 static void run_point(const job *jb, const shm_cycles_result *res, size_t k, const point *prev,
-                      point *out) {
+                      const point *prev2, const cycles_step_opt *step, point *out) {
   const shm_model *m = jb->ps->model;
   double p[SHM_MAX_PARAMS];
   point_params(jb, k, p);
+  const double chain_value = jb->o->n_sweeps > 0 ? res->axis[k * jb->o->n_sweeps] : 0.0;
   memset(out, 0, sizeof *out);
   for (int s = 0; s < 2; s++) {
     if (!(jb->o->starts & (s == 0 ? SHM_CYCLES_START_SMALL : SHM_CYCLES_START_LARGE)))
@@ -124,14 +138,21 @@ static void run_point(const job *jb, const shm_cycles_result *res, size_t k, con
     const int warm = prev && prev->st[s] == SHM_OK && prev->r[s].outcome == SHM_SETTLE_CYCLE;
     if (warm)
       x0 = prev->r[s].x_final;
-    /* warm and polish: Newton from the neighbour's cycle first; simulate
-     * only where that does not give a stable cycle. */
+    /* warm and polish: a continuation step from the neighbours' cycles
+     * first, then Newton on the variational equations from the neighbour's
+     * cycle; simulate only where neither gives a stable cycle. */
     if (warm && jb->o->polish && prev->refined[s]) {
       out->r[s] = prev->r[s];
+      if (cycles_step(m, p, chain_value, &prev->known[s], prev2 ? &prev2->known[s] : NULL, step,
+                      &out->r[s], &out->max_mult[s], &out->known[s])) {
+        out->refined[s] = 1;
+        out->st[s] = SHM_OK;
+        continue;
+      }
       out->r[s].t_end = 0.0;
       out->r[s].cycles = 0;
       out->r[s].growth_rate = 0.0;
-      polish(m, p, jb, &out->r[s], &out->refined[s], &out->max_mult[s]);
+      polish(m, p, chain_value, jb, &out->r[s], &out->refined[s], &out->max_mult[s], &out->known[s]);
       if (out->refined[s]) {
         out->st[s] = SHM_OK;
         continue;
@@ -140,7 +161,7 @@ static void run_point(const job *jb, const shm_cycles_result *res, size_t k, con
     out->st[s] = shm_settle(m, p, res->method, &jb->o->ode, &jb->so, x0, &out->r[s],
                             &out->err[s]);
     if (jb->o->polish && out->st[s] == SHM_OK)
-      polish(m, p, jb, &out->r[s], &out->refined[s], &out->max_mult[s]);
+      polish(m, p, chain_value, jb, &out->r[s], &out->refined[s], &out->max_mult[s], &out->known[s]);
   }
 }
 
@@ -188,15 +209,21 @@ static double max_re_at(const job *jb, size_t k) {
 static void run_chain(const job *jb, shm_cycles_result *res, size_t c, size_t chain_len) {
   const size_t k0 = c * chain_len;
   const int down = chain_len > 1 && max_re_at(jb, k0 + chain_len - 1) > max_re_at(jb, k0);
-  point buf[2];
-  const point *prev = NULL;
+  const shm_model *m = jb->ps->model;
+  cycles_step_opt step = {NULL, jb->so.section_state, jb->so.amp_output, jb->shoot.tol};
+  if (jb->o->warm && jb->o->polish && chain_len > 1)
+    step.flow = shm_flow_create(m, res->method, &jb->o->ode, NULL); /* NULL: no steps */
+  point buf[3];
+  const point *prev = NULL, *prev2 = NULL;
   for (size_t j = 0; j < chain_len; j++) {
     const size_t i = down ? chain_len - 1 - j : j;
-    point *cur = &buf[j % 2];
-    run_point(jb, res, k0 + i, jb->o->warm ? prev : NULL, cur);
+    point *cur = &buf[j % 3];
+    run_point(jb, res, k0 + i, jb->o->warm ? prev : NULL, prev2, &step, cur);
     store_point(res, k0 + i, cur);
+    prev2 = prev;
     prev = cur;
   }
+  shm_flow_destroy(step.flow);
 }
 
 static void cancel(shm_progress *pr) {
