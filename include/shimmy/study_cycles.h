@@ -16,9 +16,17 @@
  * simulation must be. With `warm`, the points of the first sweep form a
  * chain (one per value of the second sweep): each starts from its
  * neighbour's final state, walking from the end where the linearised gear
- * is the more unstable (there a cycle grows fastest); with warm and polish a
- * point first tries Newton from its neighbour's refined cycle (t_end = 0,
- * cycles = 0) and is simulated only where that gives no stable cycle.
+ * is the more unstable (there a cycle grows fastest). With warm and polish
+ * the chain is a continuation of the cycle family: each point first takes a
+ * continuation step from the refined cycles of the two points before it (a
+ * secant predictor, Broyden iterations on the shooting equations that
+ * integrate the states alone, taylor where the model has series, the
+ * multipliers from difference quotients of the flow), then, where that does
+ * not converge or a multiplier lies within 1e-3 of the unit circle (folds,
+ * the Hopf curve), Newton on the variational equations from the neighbour's
+ * cycle; it is simulated only where neither gives a stable cycle (t_end = 0
+ * and cycles = 0 mark a point found without simulation). The amplitudes are
+ * those of the refined cycle, to shoot_tol and the integration's accuracy.
  * Chains (or single points without warm) run in parallel; the numbers are
  * the same whatever the thread count.
  *
@@ -144,8 +152,8 @@ struct shm_cycles_result {
   double *output_amp;         /* the same of the measured output; 0 if none or decayed */
   double *omega;              /* 2 pi / period [rad/s]; NAN if no full cycle was seen */
   double *period;             /* [s]; NAN if no full cycle */
-  double *t_end;              /* simulated time [s]; 0 where Newton from the neighbour
-                                 found the cycle */
+  double *t_end;              /* simulated time [s]; 0 where a continuation step or
+                                 Newton from the neighbour found the cycle */
   size_t *cycles;             /* section crossings seen */
   double *rel_change;         /* estimated relative distance of the last cycle to the limit
                                  (polished: shoot_tol) */
