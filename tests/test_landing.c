@@ -6,6 +6,7 @@
  * closed form, the reduction to `somieski` with frozen vertical dynamics
  * and bending, the speed law, the describing-function cycles against
  * simulation, and the physical checks. */
+#include <complex.h>
 #include <math.h>
 #include <string.h>
 
@@ -21,10 +22,24 @@
 #define N SHM_LND_NSTATES
 static const shm_model *M = &shm_model_landing;
 
-/* A finished parameter set with NAME=VALUE overrides (display units). */
+/* A finished parameter set with NAME=VALUE overrides (display units). The
+ * hand values below were worked out for twin wheels spinning freely at
+ * b = 0.18 m, which make() sets unless a case names wheels or b itself (the
+ * arrangements' damping has its own test, test_wheel_damping). */
+static int names(const char *const *set, const char *prefix) {
+  for (size_t i = 0; set && set[i]; i++)
+    if (!strncmp(set[i], prefix, strlen(prefix)))
+      return 1;
+  return 0;
+}
+
 static shm_params *make(const char *const *set) {
   shm_params *ps = shm_params_create(M, NULL);
   shm_error err;
+  if (!names(set, "wheels=") && shm_params_assign(ps, "wheels=1", "test", &err) != SHM_OK)
+    check_failed++;
+  if (!names(set, "b=") && shm_params_assign(ps, "b=0.18", "test", &err) != SHM_OK)
+    check_failed++;
   for (size_t i = 0; set && set[i]; i++)
     if (shm_params_assign(ps, set[i], "test", &err) != SHM_OK) {
       fprintf(stderr, "assign %s: %s\n", set[i], err.msg);
@@ -414,6 +429,57 @@ static void test_bad_input(void) {
   shm_params_destroy(ps);
 }
 
+/* ---- the yaw damping of each wheel arrangement, by hand against eig.
+ * With the vertical dynamics and bending frozen, a yaw rate psi' changes the
+ * wheels' speeds by -+b psi' and so their longitudinal slips; linearised,
+ * the drag difference is a moment -K G(s) psi' on the gear, K = 2 b^2 Fz_i
+ * C_kappa/sigma_x, with G(s) = s/(s^2 + (V/sigma_x) s + beta), beta = Re^2
+ * Fz_i C_kappa/(Iw sigma_x), for wheels spinning freely (each spin follows its
+ * slip), G(s) = 1/(s + V/sigma_x) for co-rotating wheels (no differential
+ * spin), and no moment for a single wheel. The shimmy eigenvalue lambda of
+ * the landing model must then satisfy Somieski's characteristic equation
+ *   (Iz s^2 - k_eff s - c)(s + V/sigma) - Fz (cMa - e cFa)(V + (e - a) s)/sigma = 0
+ * with k_eff = k - K G(lambda): solved here for k_eff from eig's lambda and
+ * compared with the hand value. Re(K G(i omega)) is the damping the
+ * arrangement adds (N m s/rad), printed for docs/landing.md. */
+static void test_wheel_damping(void) {
+  const char *const arrangements[] = {"wheels=0", "wheels=1", "wheels=2"};
+  /* Defaults typed in (docs/landing.md's table), not read from the model: */
+  const double V = 50, Iz = 1, c = -1e5, k = -10, e = 0.1, a = 0.1, sigma = 0.3;
+  const double cFa = 20, cMa = -2, b = 0.15, R = 0.25, Iw = 0.5, kt = 6e5, Ck = 20, sx = 0.2;
+  const double Fz = 917.74 * 9.80665, Fzi = Fz / 2, Re = R - Fzi / kt / 3;
+  const double K = 2 * b * b * Fzi * Ck / sx, beta = Re * Re * Fzi * Ck / (Iw * sx);
+  for (int w = 0; w < 3; w++) {
+    const char *const set[] = {arrangements[w], "vertical=0", "bending=0", "kappa=0",
+                               "k=-10",         "b=0.15",     NULL};
+    shm_params *ps = make(set);
+    double re[N], im[N];
+    shm_error err;
+    CHECK_STATUS(shm_linear_eig(M, ps->value, re, im, &err), SHM_OK);
+    /* The shimmy mode: the pair nearest Somieski's 16.2 + 328.9i. */
+    size_t j = 0;
+    for (size_t i = 1; i < N; i++)
+      if (hypot(re[i] - 16.2, im[i] - 328.9) < hypot(re[j] - 16.2, im[j] - 328.9))
+        j = i;
+    const double complex s = re[j] + I * im[j];
+    const double complex G = w == 0 ? 0 : w == 1 ? s / (s * s + (V / sx) * s + beta)
+                                                 : 1 / (s + V / sx);
+    const double complex k_eff =
+        ((Iz * s * s - c) * (s + V / sigma) - Fz * (cMa - e * cFa) * (V + (e - a) * s) / sigma) /
+        (s * (s + V / sigma));
+    const double complex want = k - K * G;
+    CHECK_CLOSE(creal(k_eff), creal(want), 0, 1e-7 * cabs(want));
+    CHECK_CLOSE(cimag(k_eff), cimag(want), 0, 1e-7 * cabs(want));
+    const double complex iw = I * im[j];
+    const double complex Gi = w == 0 ? 0 : w == 1 ? iw / (iw * iw + (V / sx) * iw + beta)
+                                                  : 1 / (iw + V / sx);
+    printf("wheels=%d: shimmy mode %.4g %+.4gi 1/s, added yaw damping Re(K G(i omega)) = %.4g "
+           "N m s/rad (quasi-static 2 b^2 Fz_i C_kappa/V = %.4g)\n",
+           w, re[j], im[j], creal(K * Gi), K * sx / V);
+    shm_params_destroy(ps);
+  }
+}
+
 int main(void) {
   test_static();
   test_settles_at_rest();
@@ -421,6 +487,7 @@ int main(void) {
   test_jacobian();
   test_lift_off();
   test_reduces_to_somieski();
+  test_wheel_damping();
   test_speed();
   test_df_vs_simulation();
   test_bad_input();

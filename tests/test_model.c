@@ -125,7 +125,7 @@ static void test_roles(const shm_model *m) {
       {SHM_ROLE_TORSION_STIFFNESS, "N m/rad"}, {SHM_ROLE_CASTER, "m"},
       {SHM_ROLE_RELAXATION_LENGTH, "m"}, {SHM_ROLE_VERTICAL_LOAD, "N"},
       {SHM_ROLE_TREAD_DAMPING, "N m^2/rad"}, {SHM_ROLE_FRICTION_MOMENT, "N m"},
-      {SHM_ROLE_INITIAL_TORSION, "rad"}, {SHM_ROLE_SATURATION_SLIP, "deg"},
+      {SHM_ROLE_INITIAL_TORSION, "rad"}, {SHM_ROLE_SATURATION_SLIP, "deg"}, {SHM_ROLE_SPEED_RATE, "m/s^2"},
       {SHM_ROLE_TORSION_ANGLE, "rad"},
       {SHM_ROLE_TORSION_RATE, "rad/s"},  {SHM_ROLE_TYRE_DEFLECTION, "m"},
       {SHM_ROLE_SLIP_ANGLE, "rad"},      {SHM_ROLE_SIDE_FORCE, "N"},

@@ -78,6 +78,7 @@ enum {
   SHM_LND_DELTA,   /* rad in p[], deg on the command line */
   SHM_LND_ALPHA_G, /* rad in p[], deg on the command line */
   /* wheels and tyres */
+  SHM_LND_WHEELS, /* arrangement: SHM_LND_SINGLE, SHM_LND_TWIN_FREE, SHM_LND_TWIN_COROTATING */
   SHM_LND_B,
   SHM_LND_R,
   SHM_LND_IW,
@@ -114,6 +115,13 @@ enum {
   SHM_LND_VERTICAL,
   SHM_LND_BENDING,
   SHM_LND_NPARAMS
+};
+
+/* Values of the wheel-arrangement parameter `wheels`. */
+enum {
+  SHM_LND_SINGLE = 0,        /* one wheel in the centre plane: b has no effect */
+  SHM_LND_TWIN_FREE = 1,     /* two wheels at +-b, each spinning freely on the axle */
+  SHM_LND_TWIN_COROTATING = 2 /* two wheels at +-b on a common, rotating axle */
 };
 
 /* Output indices. */

@@ -138,6 +138,9 @@ typedef enum {
   SHM_ROLE_FRICTION_MOMENT,    /* dry (Coulomb) friction moment of the torsional bearing, N m */
   SHM_ROLE_INITIAL_TORSION,    /* initial torsion angle of a scenario start, rad */
   SHM_ROLE_SATURATION_SLIP,    /* slip angle at which the tyre's side force saturates, deg */
+  SHM_ROLE_SPEED_RATE,         /* rate at which the speed falls with time (braking), m/s^2;
+                                  the model is autonomous only where it is 0, and limit-cycle
+                                  studies hold it at 0 (study_cycles.h) */
   SHM_ROLE_PARAM_END_,
   /* states */
   SHM_ROLE_TORSION_ANGLE = SHM_ROLE_PARAM_END_ + 1, /* torsion (yaw) angle of the wheel, rad */

@@ -44,6 +44,11 @@
  * slip angle (SHM_ROLE_SLIP_ANGLE; else none); the default disturbances are
  * 0.01 and 1 (the section state's unit) on that state.
  *
+ * Non-autonomous models. A model whose speed changes with time (a non-zero
+ * SHM_ROLE_SPEED_RATE parameter, e.g. braking) has no limit cycles; the
+ * study holds that parameter at 0, so that each point's speed is constant,
+ * and says so in the result's note (and the CSV's).
+ *
  * Thread safety: as shimmy/study.h; the options and the sweeps they point
  * to are read only. */
 #ifndef SHIMMY_STUDY_CYCLES_H
@@ -129,6 +134,8 @@ struct shm_cycles_result {
   size_t sweep_param[SHM_CYCLES_MAX_SWEEPS]; /* parameter index of each sweep */
   size_t n_points, n_starts, n_rows, n_states;
   double *axis; /* [n_points * n_sweeps] each point's swept values, SI, point-major */
+  char *note;   /* NULL, or what the run changed: a non-zero SHM_ROLE_SPEED_RATE parameter
+                   (the speed falling with time: no limit cycle) is held at 0 unless swept */
   /* What the run used, defaults resolved */
   size_t section_state;
   long amp_output;                   /* -1: none */

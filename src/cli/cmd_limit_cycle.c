@@ -214,6 +214,8 @@ static int run_limit_cycle(const cli_common *common, const cli_args *args) {
     const shm_status st = shm_cycles_run(ps, &o, &r, &err);
     if (st != SHM_OK)
       rc = s.failed ? CLI_FAIL : cli_report(&err);
+    else if (r->note)
+      fprintf(stderr, "shimmy: limit-cycle: note: %s\n", r->note);
   }
   if (rc == CLI_OK && common->plot)
     rc = plot_cycles(common->plot, ps, &o, c.second_is_family, r);

@@ -99,6 +99,7 @@ const char *shm_role_label(shm_role role) {
   case SHM_ROLE_FRICTION_MOMENT: return "dry friction moment";
   case SHM_ROLE_INITIAL_TORSION: return "initial torsion angle";
   case SHM_ROLE_SATURATION_SLIP: return "saturation slip angle";
+  case SHM_ROLE_SPEED_RATE: return "deceleration of the speed";
   case SHM_ROLE_TORSION_ANGLE: return "torsion angle";
   case SHM_ROLE_TORSION_RATE: return "torsion rate";
   case SHM_ROLE_TYRE_DEFLECTION: return "tyre lateral deflection";

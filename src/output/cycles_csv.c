@@ -31,6 +31,8 @@ void shm_cycles_csv_head(shm_csv *csv, const shm_cycles_result *r, const shm_par
            o->settle_tol, o->n_agree, o->decay_tol, o->warm != 0, o->polish != 0, o->shoot_tol,
            shm_ode_method_name(r->shoot_method));
   shm_csv_provenance(csv, "limit-cycle", ps, settings);
+  if (r->note)
+    shm_csv_comment(csv, "note: %s", r->note);
   shm_csv_comment(csv, "units: omega rad/s, period s, t_end s; amplitudes are half the "
                        "peak-to-peak over the last cycle");
   const shm_var_info *sec = &m->states[r->section_state];

@@ -15,9 +15,11 @@
 
 #include <math.h>
 #include <omp.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "shimmy/csv.h"
 #include "shimmy/linear.h"
 #include "shimmy/orbit.h"
 #include "study/progress.h"
@@ -53,6 +55,7 @@ typedef struct {
   size_t n_points;
   shm_settle_options so;
   shm_orbit_options shoot;
+  long held;            /* parameter held at 0 (the speed's rate of change), or -1 */
 } job;
 
 /* One point's outcome from each start, as shm_settle and polish leave it. */
@@ -101,6 +104,8 @@ static void point_params(const job *jb, size_t k, double *p) {
   double si[SHM_CYCLES_MAX_SWEEPS];
   shm_sweep_grid_point(jb->o->sweep, jb->o->n_sweeps, k, idx, si);
   shm_params_eval(jb->ps, jb->o->n_sweeps, idx, si, p);
+  if (jb->held >= 0)
+    p[jb->held] = 0.0;
 }
 
 /* Settle point k from each requested start; warm: from prev's final states. */
@@ -317,6 +322,7 @@ void shm_cycles_free(shm_cycles_result *r) {
     return;
   for (size_t i = 0; r->message && i < r->n_rows; i++)
     free(r->message[i]);
+  free(r->note);
   void *arrays[] = {r->axis,       r->start,      r->status,      r->message,
                     r->outcome,    r->section_amp, r->output_amp, r->omega,
                     r->period,     r->t_end,      r->cycles,      r->rel_change,
@@ -393,6 +399,28 @@ shm_status shm_cycles_run(const shm_params *ps, const shm_cycles_options *o,
     return shm_error_set(err, SHM_ENOMEM, "cycles: out of memory for %zu points", jb.n_points);
   }
   resolve(m, o, &jb, res);
+  /* A speed that changes with time makes the model non-autonomous: no limit
+   * cycle exists, a simulation follows a drifting one. Hold it constant. */
+  jb.held = shm_model_role(m, SHM_ROLE_SPEED_RATE);
+  if (jb.held >= 0 && ps->value[jb.held] == 0.0)
+    jb.held = -1;
+  for (size_t s = 0; jb.held >= 0 && s < o->n_sweeps; s++)
+    if (o->sweep[s].param == (size_t)jb.held)
+      jb.held = -1;
+  if (jb.held >= 0) {
+    const size_t ih = (size_t)jb.held;
+    char v[40];
+    shm_format_double(v, sizeof v, shm_param_to_display(m, ih, ps->value[ih]));
+    static const char fmt[] =
+        "%s = %s %s (the %s) is held at 0 for these limit cycles: with the speed changing "
+        "with time the model is not autonomous and has no limit cycle (--set %s=0 says so "
+        "and drops this note)";
+    const char *name = m->params[ih].name, *role = shm_role_label(SHM_ROLE_SPEED_RATE);
+    const int len = snprintf(NULL, 0, fmt, name, v, m->params[ih].unit, role, name);
+    res->note = len > 0 ? malloc((size_t)len + 1) : NULL;
+    if (res->note)
+      snprintf(res->note, (size_t)len + 1, fmt, name, v, m->params[ih].unit, role, name);
+  }
 
   shm_progress pr;
   shm_progress_begin(&pr, &o->control, jb.n_points);

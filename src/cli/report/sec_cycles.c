@@ -241,4 +241,25 @@ void sec_landing(rep_ctx *r) {
     rep_figure(r, "landing_run", cap);
   } else
     rep_failed(r, "landing_run");
+  if (!ext || !ext->scenario_paper_case || at_case(r, ext->scenario_paper_case))
+    return;
+  /* The gear is not the paper's case: run that too, for Fig. 17 itself. */
+  char buf[256];
+  const char *sets[16];
+  size_t n_sets = 0;
+  snprintf(buf, sizeof buf, "%s", ext->scenario_paper_case);
+  for (char *tok = strtok(buf, " "); tok && n_sets < 16; tok = strtok(NULL, " "))
+    sets[n_sets++] = tok;
+  shm_history *hp = rep_simulate(r, "landing_paper", "the landing run in the paper's case",
+                                 n_sets, sets, NULL, "1", NULL, vars);
+  if (hp) {
+    char cap[900];
+    snprintf(cap, sizeof cap,
+             "Fig. 17, the paper's case (%s): %s over the first second.",
+             ext->scenario_paper_case,
+             ext->scenario_vars_text ? ext->scenario_vars_text : "the states");
+    rep_figure(r, "landing_paper", cap);
+  } else
+    rep_failed(r, "landing_paper");
+  shm_history_free(hp);
 }

@@ -12,7 +12,11 @@
  *   m_u za''   = -m_u g - F_strut + sum Fz,  s'' = za'' - zb'' (unsprung mass)
  *   y1_i'      = Vx_i psi + (e - a) psi' - (L phi' + R gam') - (Vx_i/sigma) y1_i
  *   u1_i'      = (Re_i omega_i - Vx_i) - (|Vx_i|/sigma_x) u1_i
- *   Iw omega_i' = -Re_i Fx_i
+ *   Iw omega_i' = -Re_i Fx_i         (twin wheels spinning freely)
+ *   2 Iw omega' = -sum_i Re_i Fx_i    (co-rotating: omega_L = omega_R = omega,
+ *                 the constraint stabilised: (omega_R - omega_L)' = -(V/sigma_x)
+ *                 (omega_R - omega_L))
+ * A single wheel has b = 0 in all of these (lnd_half_track).
  * The gyroscopic terms +-H come from the wheels' spin momentum H along the
  * axle turned by the yaw and roll rates: the moment on the gear is
  * -(gam', 0, psi') x (0, H, 0) = (H psi', 0, -H gam'); it does no work. With
@@ -22,7 +26,7 @@
 #include "internal.h"
 
 void lnd_accelerations(const double *x, const double *p, const lnd_forces *f, double *dx) {
-  const double b = p[SHM_LND_B], L = p[SHM_LND_L], R = p[SHM_LND_R];
+  const double b = lnd_half_track(p), L = p[SHM_LND_L], R = p[SHM_LND_R];
   const double psi_dot = x[SHM_LND_PSI_DOT];
   const double phi = x[SHM_LND_PHI], phi_dot = x[SHM_LND_PHI_DOT];
   const double gam = x[SHM_LND_GAM], gam_dot = x[SHM_LND_GAM_DOT];
@@ -72,6 +76,15 @@ void lnd_accelerations(const double *x, const double *p, const lnd_forces *f, do
         f->vs[i] - (fabs(f->Vx[i]) / p[SHM_LND_SIGMA_X]) * x[SHM_LND_U1_L + i];
     dx[SHM_LND_OMEGA_L + i] = -f->Re[i] * f->Fx[i] / p[SHM_LND_IW];
   }
+  if (p[SHM_LND_WHEELS] == SHM_LND_TWIN_COROTATING) {
+    /* One spin for both wheels; omega_R is held on omega_L by a stabilised
+     * constraint (the difference decays at V/sigma_x instead of staying a
+     * zero eigenvalue; on omega_R = omega_L the motion is exact). */
+    const double spin = -(f->Re[0] * f->Fx[0] + f->Re[1] * f->Fx[1]) / (2.0 * p[SHM_LND_IW]);
+    dx[SHM_LND_OMEGA_L] = spin;
+    dx[SHM_LND_OMEGA_R] = spin - (p[SHM_LND_V] / p[SHM_LND_SIGMA_X]) *
+                                     (x[SHM_LND_OMEGA_R] - x[SHM_LND_OMEGA_L]);
+  }
 }
 
 static int finite_all(const double *v, size_t n) {
@@ -103,7 +116,7 @@ double shm_landing_energy(const double *p, const double *x) {
   const double g = p[SHM_LND_G], A = p[SHM_LND_AREA], V0 = p[SHM_LND_VOL0];
   const double n = p[SHM_LND_N], smax = p[SHM_LND_S_MAX], ks = p[SHM_LND_K_STOP];
   const double s = x[SHM_LND_S], za = x[SHM_LND_ZB] + s, va = x[SHM_LND_VB] + x[SHM_LND_S_DOT];
-  const double phi = x[SHM_LND_PHI], gam = x[SHM_LND_GAM], b = p[SHM_LND_B];
+  const double phi = x[SHM_LND_PHI], gam = x[SHM_LND_GAM], b = lnd_half_track(p);
   double E = 0.5 * p[SHM_LND_MB] * x[SHM_LND_VB] * x[SHM_LND_VB] + 0.5 * p[SHM_LND_MU] * va * va;
   E += 0.5 * p[SHM_LND_IZ] * x[SHM_LND_PSI_DOT] * x[SHM_LND_PSI_DOT];
   E += 0.5 * p[SHM_LND_IX] * x[SHM_LND_PHI_DOT] * x[SHM_LND_PHI_DOT];

@@ -17,6 +17,10 @@
  *   gyroscope  H = Iw (omega_L + omega_R) along the axle. */
 #include "internal.h"
 
+double lnd_half_track(const double *p) {
+  return p[SHM_LND_WHEELS] == SHM_LND_SINGLE ? 0.0 : p[SHM_LND_B];
+}
+
 double lnd_speed(double t, const double *p) {
   const double V = p[SHM_LND_V], vmin = p[SHM_LND_V_MIN];
   if (V <= vmin)
@@ -46,7 +50,7 @@ double shm_landing_gas_force(const double *p, double s) {
 static double sat1(double u) { return u > 1.0 ? 1.0 : (u < -1.0 ? -1.0 : u); }
 
 void lnd_eval(double t, const double *x, const double *p, const double *gain, lnd_forces *f) {
-  const double b = p[SHM_LND_B], R = p[SHM_LND_R], kt = p[SHM_LND_KT], ct = p[SHM_LND_CT];
+  const double b = lnd_half_track(p), R = p[SHM_LND_R], kt = p[SHM_LND_KT], ct = p[SHM_LND_CT];
   f->V = lnd_speed(t, p);
   const double vr = f->V / p[SHM_LND_V];
   f->lift = p[SHM_LND_LIFT] * p[SHM_LND_MB] * p[SHM_LND_G] * vr * vr;

@@ -48,6 +48,10 @@ typedef struct {
  * (quasi-linear right-hand side). */
 void lnd_eval(double t, const double *x, const double *p, const double *gain, lnd_forces *f);
 
+/* The half track of the wheels in the equations: b for twin wheels, 0 for a
+ * single wheel (both tyre strings then in the centre plane). */
+double lnd_half_track(const double *p);
+
 /* V(t) = max(V - a_brake t, V_min) (V itself if V <= V_min). */
 double lnd_speed(double t, const double *p);
 

@@ -64,6 +64,7 @@ static const shm_role_binding lnd_roles[] = {
     {SHM_ROLE_SLIP_ANGLE, "alpha", 1},
     {SHM_ROLE_SIDE_FORCE, "Fy_L", 1},
     {SHM_ROLE_SATURATION_SLIP, "delta", 1},
+    {SHM_ROLE_SPEED_RATE, "a_brake", 1},
 };
 
 /* The report's landing run (Somieski 1997, Fig. 17): yaw, the left tyre's
@@ -72,13 +73,14 @@ static const struct shm_model_ext lnd_ext = {
     .scenario_plot_vars = "psi,y1_L,s,Fz_L,Fz_R",
     .scenario_vars_text = "yaw \u03c8, the left tyre's lateral deflection y1_L, the stroke s and "
                           "the tyre loads",
-    .scenario_paper_case = "k=-10 kappa=0 psi0=0.15",
+    .scenario_paper_case = "k=-10 kappa=0 psi0=0.01",
 };
 
 const shm_model shm_model_landing = {
     .name = "landing",
     .description = "whole nose gear in a landing (Somieski Fig. 17): torsion, leg bending, "
-                   "axle roll, oleo-pneumatic strut, dual wheels with spin and string tyres, "
+                   "axle roll, oleo-pneumatic strut, twin (co-rotating or free) or single wheels "
+                   "with spin and string tyres, "
                    "lift-off, braking (18 states)",
     .n_states = SHM_LND_NSTATES,
     .states = lnd_states,

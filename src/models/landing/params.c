@@ -68,9 +68,14 @@ const shm_param_info lnd_params[SHM_LND_NPARAMS] = {
     [SHM_LND_ALPHA_G] = {"alpha_g", "αg", "deg", LND_DEG, 10, 0, 90, LO | HI,
                          "limiting slip angle of the aligning moment (Somieski)"},
     /* ---- wheels and tyres */
-    [SHM_LND_B] = {"b", "b", "m", 1, 0.18, 0, INF, 0,
-                   "half the distance between the two wheels' centre planes (dual nose "
-                   "wheels ~0.35 m apart)"},
+    [SHM_LND_WHEELS] = {"wheels", "-", "1", 1, 2, 0, 2, SHM_PARAM_INTEGER,
+                         "wheel arrangement: 0 a single wheel in the centre plane (b has no "
+                         "effect), 1 twin wheels at +-b each spinning freely, 2 twin wheels "
+                         "co-rotating on a common axle; twin wheels' differential drag damps "
+                         "the yaw (docs/landing.md)"},
+    [SHM_LND_B] = {"b", "b", "m", 1, 0.15, 0, INF, 0,
+                   "half the distance between the two wheels' centre planes: 0.30 m track, "
+                   "0.16 m between two 0.14 m wide tyres (twin nose wheels: 0.25-0.35 m)"},
     [SHM_LND_R] = {"R", "R", "m", 1, 0.25, 0, INF, LO,
                    "unloaded tyre radius (a 20 x 5.5 in class nose tyre); rolling radius "
                    "R - deflection/3 (Pacejka 2012, s. 7.2)"},
