@@ -159,6 +159,9 @@ typedef struct {
   size_t sim_section_state;            /* the state offset and sectioned */
   long sim_amp_output;                 /* the output measured */
   double sim_start[2];
+  char *note;                          /* NULL, or what the simulations changed: a
+                                          speed falling with time held constant
+                                          (study_cycles.h, Non-autonomous models) */
   shm_settle_result *sim;              /* [n_points * 2]: sim[2 k] small start,
                                           sim[2 k + 1] large (alpha_amp: of the
                                           measured output; omega rad/s, 0 unless

@@ -153,6 +153,8 @@ static int run_df(const cli_common *common, const cli_args *args) {
     rc = cli_report(&err);
   if (rc == CLI_OK)
     rc = point_failure(r);
+  if (rc == CLI_OK && r->note)
+    fprintf(stderr, "shimmy: df: note: %s\n", r->note);
   if (rc == CLI_OK && common->plot)
     rc = plot_df(common->plot, ps, r);
   if (rc == CLI_OK && shm_df_write_csv(r, ps, &o, common->out, &err) != SHM_OK)

@@ -49,6 +49,8 @@ shm_status shm_df_write_csv(const shm_df_result *r, const shm_params *ps,
   if (!csv)
     return err ? err->status : SHM_EIO;
   shm_csv_provenance(csv, "df", ps, settings);
+  if (r->note)
+    shm_csv_comment(csv, "note: %s", r->note);
   shm_csv_comment(csv, "amplitude: of the input '%s' (%s) assumed sinusoidal; omega in rad/s; "
                        "<state>_amp from the quasi-linear eigenvector (state units)",
                   m->nonlin[0].input, m->nonlin[0].input_unit);

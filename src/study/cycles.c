@@ -15,13 +15,12 @@
 
 #include <math.h>
 #include <omp.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "shimmy/csv.h"
 #include "shimmy/linear.h"
 #include "shimmy/orbit.h"
+#include "study/hold_speed.h"
 #include "study/progress.h"
 
 const char *shm_cycles_start_name(shm_cycles_starts start) {
@@ -399,28 +398,8 @@ shm_status shm_cycles_run(const shm_params *ps, const shm_cycles_options *o,
     return shm_error_set(err, SHM_ENOMEM, "cycles: out of memory for %zu points", jb.n_points);
   }
   resolve(m, o, &jb, res);
-  /* A speed that changes with time makes the model non-autonomous: no limit
-   * cycle exists, a simulation follows a drifting one. Hold it constant. */
-  jb.held = shm_model_role(m, SHM_ROLE_SPEED_RATE);
-  if (jb.held >= 0 && ps->value[jb.held] == 0.0)
-    jb.held = -1;
-  for (size_t s = 0; jb.held >= 0 && s < o->n_sweeps; s++)
-    if (o->sweep[s].param == (size_t)jb.held)
-      jb.held = -1;
-  if (jb.held >= 0) {
-    const size_t ih = (size_t)jb.held;
-    char v[40];
-    shm_format_double(v, sizeof v, shm_param_to_display(m, ih, ps->value[ih]));
-    static const char fmt[] =
-        "%s = %s %s (the %s) is held at 0 for these limit cycles: with the speed changing "
-        "with time the model is not autonomous and has no limit cycle (--set %s=0 says so "
-        "and drops this note)";
-    const char *name = m->params[ih].name, *role = shm_role_label(SHM_ROLE_SPEED_RATE);
-    const int len = snprintf(NULL, 0, fmt, name, v, m->params[ih].unit, role, name);
-    res->note = len > 0 ? malloc((size_t)len + 1) : NULL;
-    if (res->note)
-      snprintf(res->note, (size_t)len + 1, fmt, name, v, m->params[ih].unit, role, name);
-  }
+  jb.held = shm_hold_speed(ps, o->sweep, o->n_sweeps, &res->note);
+
 
   shm_progress pr;
   shm_progress_begin(&pr, &o->control, jb.n_points);

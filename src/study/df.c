@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "hold_speed.h"
 #include "progress.h"
 #include "shimmy/study_df.h"
 
@@ -46,6 +47,7 @@ typedef struct {
   size_t n_dims;
   shm_settle_options settle;       /* with the section state and output */
   const shm_ode_method *method;
+  long held;                       /* compare_sim: parameter held at 0 (hold_speed.h), or -1 */
 } df_ctx;
 
 /* Fit law j at parameters p with the run's options; the message names the law. */
@@ -96,6 +98,8 @@ static void compute_point(const df_ctx *c, size_t k, shm_error *perr, size_t *n_
   }
   if (!c->o->compare_sim)
     return;
+  if (c->held >= 0)
+    p[c->held] = 0.0;
   for (int s = 0; s < 2; s++) {
     double x0[SHM_SETTLE_MAX_STATES];
     shm_model_equilibrium(m, p, x0);
@@ -232,6 +236,7 @@ static void tabulate(const df_ctx *c, shm_df_result *r) {
 void shm_df_free(shm_df_result *r) {
   if (!r)
     return;
+  free(r->note);
   free(r->point_value);
   free(r->point_error);
   free(r->n_cycles);
@@ -274,7 +279,9 @@ shm_status shm_df_run(const shm_params *ps, const shm_df_options *o, shm_df_resu
     r->n_cycles = malloc(np * sizeof *r->n_cycles);
     r->first_cycle = malloc(np * sizeof *r->first_cycle);
     r->compare_sim = o->compare_sim;
+    c.held = -1;
     if (o->compare_sim) {
+      c.held = shm_hold_speed(ps, c.dim, c.n_dims, &r->note);
       r->sim = calloc(2 * np, sizeof *r->sim);
       r->sim_section_state = c.settle.section_state;
       r->sim_amp_output = c.settle.amp_output;
