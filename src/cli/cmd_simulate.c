@@ -199,7 +199,7 @@ const cli_command cli_cmd_simulate = {
                "  shimmy simulate --set k=-10 --init psi=0.01 --plot fig8.svg\n"
                "Models with a scenario start there (landing: touchdown); --start equilibrium\n"
                "starts from the equilibrium instead. Fig. 17 (landing, selected outputs):\n"
-               "  shimmy simulate --model landing --set k=-10 --set kappa=0 --set psi0=0.15 \\\n"
+               "  shimmy simulate --model landing --set k=-10 --set kappa=0 --set psi0=0.01 \\\n"
                "    --t-end 1 --plot fig17.svg --plot-vars psi,y1_L,s,Fz_L,Fz_R",
     .options = simulate_options,
     .run = run_simulate,
