@@ -156,6 +156,8 @@ static int run_df(const cli_common *common, const cli_args *args) {
   const int root = shm_mpi_rank() == 0;
   if (rc == CLI_OK && root)
     rc = point_failure(r);
+  if (rc == CLI_OK && root && r->note)
+    fprintf(stderr, "shimmy: df: note: %s\n", r->note);
   if (rc == CLI_OK && root && common->plot)
     rc = plot_df(common->plot, ps, r);
   if (rc == CLI_OK && root && shm_df_write_csv(r, ps, &o, common->out, &err) != SHM_OK)

@@ -22,6 +22,7 @@
 #include "study/cycles_rows.h"
 #include "study/cycles_step.h"
 #include "study/distribute.h"
+#include "study/hold_speed.h"
 #include "study/progress.h"
 
 const char *shm_cycles_start_name(shm_cycles_starts start) {
@@ -55,6 +56,7 @@ typedef struct {
   size_t n_points;
   shm_settle_options so;
   shm_orbit_options shoot;
+  long held;            /* parameter held at 0 (the speed's rate of change), or -1 */
 } job;
 
 /* One point's outcome from each start, as shm_settle and polish leave it,
@@ -135,6 +137,8 @@ static void point_params(const job *jb, size_t k, double *p) {
   double si[SHM_CYCLES_MAX_SWEEPS];
   shm_sweep_grid_point(jb->o->sweep, jb->o->n_sweeps, k, idx, si);
   shm_params_eval(jb->ps, jb->o->n_sweeps, idx, si, p);
+  if (jb->held >= 0)
+    p[jb->held] = 0.0;
 }
 
 /* Settle point k from each requested start; warm: from prev's final states
@@ -394,6 +398,7 @@ void shm_cycles_free(shm_cycles_result *r) {
     return;
   for (size_t i = 0; r->message && i < r->n_rows; i++)
     free(r->message[i]);
+  free(r->note);
   void *arrays[] = {r->axis,       r->start,      r->status,      r->message,
                     r->outcome,    r->section_amp, r->output_amp, r->omega,
                     r->period,     r->t_end,      r->cycles,      r->rel_change,
@@ -466,6 +471,7 @@ shm_status shm_cycles_run(const shm_params *ps, const shm_cycles_options *o,
   if (!res)
     return shm_error_set(err, SHM_ENOMEM, "cycles: out of memory for %zu points", jb.n_points);
   resolve(m, o, &jb, res);
+  jb.held = shm_hold_speed(ps, o->sweep, o->n_sweeps, &res->note);
 
   /* A resumed map recomputes the whole chain holding point `first`. */
   const size_t first_chain = o->first / chain_len;

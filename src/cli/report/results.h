@@ -83,7 +83,7 @@ typedef struct {
 typedef struct {
   const char *stem, *what;
   size_t n_sets;
-  rep_set sets[2];
+  rep_set sets[4];
   int plot;
 } rep_job;
 

@@ -22,6 +22,7 @@ static shm_history *sim_run(rep_ctx *r, const char *stem, double x0, long ip, do
   if (ip >= 0)
     job.sets[job.n_sets++] = (rep_set){(size_t)ip, set};
   cli_simulate_options o;
+  memset(&o, 0, sizeof o);
   shm_history *h = NULL;
   if (cli_simulate_defaults(r->m, r->ps->value, &o) == CLI_OK) {
     o.x0[0] = x0;
@@ -244,6 +245,7 @@ void sec_landing(rep_ctx *r) {
   const rep_job job = {.stem = "landing_run",
                        .what = "the landing run, V and Fz varying with time", .plot = 1};
   cli_simulate_options o;
+  memset(&o, 0, sizeof o);
   shm_history *h = NULL;
   if (cli_simulate_defaults(r->m, r->ps->value, &o) == CLI_OK) {
     o.t_end = 1;
@@ -283,4 +285,46 @@ void sec_landing(rep_ctx *r) {
     rep_figure(r, "landing_run", cap);
   } else
     rep_failed(r, "landing_run");
+  if (!ext || !ext->scenario_paper_case || at_case(r, ext->scenario_paper_case))
+    return;
+  /* The gear is not the paper's case: run that too, for Fig. 17 itself,
+   * from the start state of the paper's parameters. */
+  rep_job pjob = {.stem = "landing_paper", .what = "the landing run in the paper's case",
+                  .plot = 1};
+  char buf[256];
+  snprintf(buf, sizeof buf, "%s", ext->scenario_paper_case);
+  shm_params *pc = shm_params_clone(r->ps, NULL);
+  int ok_case = pc != NULL;
+  for (char *tok = strtok(buf, " "); ok_case && tok; tok = strtok(NULL, " ")) {
+    char *eq = strchr(tok, '=');
+    double v;
+    long i = -1;
+    if (eq) {
+      *eq = '\0';
+      i = shm_model_param_index(r->m, tok);
+    }
+    ok_case = i >= 0 && !shm_parse_double(eq + 1, &v) &&
+              pjob.n_sets < sizeof pjob.sets / sizeof pjob.sets[0] &&
+              shm_params_set(pc, tok, v, "--set", NULL) == SHM_OK;
+    if (ok_case)
+      pjob.sets[pjob.n_sets++] = (rep_set){(size_t)i, v};
+  }
+  ok_case = ok_case && shm_params_finish(pc, NULL) == SHM_OK;
+  cli_simulate_options po = o;
+  ok_case = ok_case && cli_simulate_defaults(r->m, pc->value, &po) == CLI_OK;
+  shm_params_destroy(pc);
+  po.t_end = 1;
+  po.n_plot_vars = o.n_plot_vars;
+  memcpy(po.plot_var, o.plot_var, sizeof po.plot_var);
+  shm_history *hp = ok_case ? rep_simulate(r, &pjob, &po) : NULL;
+  if (hp) {
+    char cap[900];
+    snprintf(cap, sizeof cap,
+             "Fig. 17, the paper's case (%s): %s over the first second.",
+             ext->scenario_paper_case,
+             ext->scenario_vars_text ? ext->scenario_vars_text : "the states");
+    rep_figure(r, "landing_paper", cap);
+  } else
+    rep_failed(r, "landing_paper");
+  shm_history_free(hp);
 }
