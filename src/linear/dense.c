@@ -121,9 +121,37 @@ int shm_linear_svd(size_t n, double *A, double *S, double *U, double *VT) {
                              superb);
 }
 
+/* Small matrices (the gear models' Jacobians, n <= EIG_SMALL) go to dgeev
+ * directly, in its column-major order, with the workspace LAPACKE_dgeev
+ * would allocate after asking dgeev for its size: 130 n when vectors are
+ * wanted (dtrevc3 then back-transforms them in blocks, as it does there; a
+ * smaller workspace takes its column-by-column path, which rounds the
+ * vectors differently), 4 n without. The query (a second pass through
+ * dgeev's parameter lookups) and the allocation were a tenth of a
+ * describing-function scan, which solves thousands of 3 x 3 problems
+ * (docs/benchmarks.md). Same arithmetic, same results. */
+#define EIG_SMALL 32
+
 int shm_linear_eig_vectors(size_t n, double *A, double *wr, double *wi, double *VL,
                            double *VR) {
   const lapack_int ln = (lapack_int)n;
-  return (int)LAPACKE_dgeev(LAPACK_ROW_MAJOR, VL ? 'V' : 'N', VR ? 'V' : 'N', ln, A, ln, wr, wi,
-                            VL, VL ? ln : 1, VR, VR ? ln : 1);
+  if (n == 0 || n > EIG_SMALL)
+    return (int)LAPACKE_dgeev(LAPACK_ROW_MAJOR, VL ? 'V' : 'N', VR ? 'V' : 'N', ln, A, ln, wr,
+                              wi, VL, VL ? ln : 1, VR, VR ? ln : 1);
+  const size_t lwork = (VL || VR ? 130 : 4) * n;
+  double a[n * n], vl[VL ? n * n : 1], vr[VR ? n * n : 1], work[lwork];
+  for (size_t i = 0; i < n; i++)
+    for (size_t j = 0; j < n; j++)
+      a[j * n + i] = A[i * n + j];
+  const lapack_int info = LAPACKE_dgeev_work(LAPACK_COL_MAJOR, VL ? 'V' : 'N', VR ? 'V' : 'N', ln,
+                                             a, ln, wr, wi, vl, VL ? ln : 1, vr, VR ? ln : 1,
+                                             work, (lapack_int)lwork);
+  for (size_t i = 0; info == 0 && i < n; i++)
+    for (size_t k = 0; k < n; k++) {
+      if (VL)
+        VL[i * n + k] = vl[k * n + i];
+      if (VR)
+        VR[i * n + k] = vr[k * n + i];
+    }
+  return (int)info;
 }
