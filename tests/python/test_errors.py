@@ -100,7 +100,8 @@ def test_every_public_function_documents_every_argument_with_units():
         doc = f.__doc__ or ""
         for name in inspect.signature(f).parameters:
             assert name in doc, "%s: argument %s undocumented" % (f.__name__, name)
-        if f not in (shimmy.models, shimmy.methods):
+        # The studies (not the lookups, nor the MPI job's own calls) state units.
+        if f not in (shimmy.models, shimmy.methods) and not f.__name__.startswith("mpi_"):
             assert "Returns" in doc and "Raises" in doc, f.__name__
             assert re.search(r"\[(s|m/s|rad/s|1/s)\]|rad/s", doc), f.__name__ + ": no unit"
             assert "display units" in doc or f is shimmy.simulate, f.__name__

@@ -241,10 +241,20 @@ def test_bad_study_input_names_it(call, input, text):
     assert e.value.input == input and text in str(e.value), str(e.value)
 
 
-def test_continuation_without_hopf_point_is_a_computation_error():
-    with pytest.raises(shimmy.ComputationError) as e:
-        shimmy.continuation(shimmy.Gear("somieski", k=-10), param="V=30:60")
-    assert "Hopf" in str(e.value) and not isinstance(e.value, ValueError)
+def test_continuation_without_hopf_point_finds_the_cycle_by_simulation():
+    # Unstable over the whole range: no Hopf point to start from, so the cycle
+    # branch starts from the motion simulated at the range's ends; its
+    # amplitude agrees with limit-cycle's settled simulation mid-range.
+    gear = shimmy.Gear("somieski", k=-10)
+    c = shimmy.continuation(gear, param="V=30:60")
+    assert "HB" not in list(c.special.type)
+    cycles = [b for b in c.branches if b.kind == "cycle"]
+    assert len(cycles) == 1 and cycles[0].stable.all()
+    b = cycles[0]
+    order = np.argsort(b.param)
+    psi = np.interp(45.0, b.param[order], b.amp[order, 0])
+    lc = shimmy.limit_cycles(gear, sweep="V=45:45:1", start="small")
+    assert abs(psi - float(np.ravel(lc.section_amp)[0])) < 1e-3 * psi
 
 
 def test_batch_row_out_of_range_fails_alone():
