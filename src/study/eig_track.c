@@ -83,6 +83,18 @@ static void match(shm_eig_sweep_result *r, size_t q, size_t k, double *M, unsign
           bj = j;
           bi = i;
         }
+    if (bj == n) { /* what is left has no comparable shape (not finite): in order */
+      for (size_t j = 0, i = 0; j < n; j++) {
+        if (mode_done[j])
+          continue;
+        while (eig_done[i])
+          i++;
+        eig_done[i] = mode_done[j] = 1;
+        tk[j] = i;
+        r->mac[k * n + j] = 0.0;
+      }
+      break;
+    }
     mode_done[bj] = eig_done[bi] = 1;
     tk[bj] = bi;
     r->mac[k * n + bj] = best < 0 ? 0.0 : best;

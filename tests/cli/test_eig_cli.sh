@@ -62,4 +62,9 @@ expect_error "number of points" "zero points" -- "$SHIMMY" eig --sweep V=5:85:0
 expect_error "same parameter" "same parameter twice" -- "$SHIMMY" eig --sweep V=5:85:3 --sweep V=1,2
 expect_error "no parameter 'W'" "unknown sweep name" -- "$SHIMMY" eig --sweep W=1:2:3
 expect_error "expected a file name ending in .svg, .png or .pdf" "bad plot extension" -- "$SHIMMY" eig --plot "$TMP/fig.gif"
+# Mode tracking where the shapes cannot be compared (a sweep out to a = 5e16 m: the fuzzer's
+# case, which wrote past the tracker's flags): every mode still gets an eigenvalue, in order.
+expect_status 0 "modes with shapes that cannot be compared" -- \
+  "$SHIMMY" eig --sweep a=533:53333333013314225:38 --modes --out "$TMP/modes_far.csv"
+[ "$(grep -vc '^#' "$TMP/modes_far.csv")" -eq 115 ] && ok || bad "modes_far: not 38 x 3 rows and a header"
 finish
